@@ -1,0 +1,6 @@
+liosam_module(core
+  SOURCES config.cpp
+  DEPS Eigen3::Eigen yaml-cpp spdlog::spdlog fmt::fmt)
+liosam_test(core_test
+  SOURCES config_test.cpp so3_test.cpp
+  DEPS liosam_core)
