@@ -114,7 +114,13 @@ void readAll(const config_keys::KeyReader& r, Config& c, std::vector<std::string
   r.nonNegative("imuRPYWeight", c.imu.rpy_weight);
 
   if (r.has("T_imu_lidar")) {
-    if (r.has("extrinsicRot") || r.has("extrinsicTrans") || r.has("extrinsicRPY"))
+    bool overridden = false;
+    for (const char* key : {"extrinsicRot", "extrinsicTrans", "extrinsicRPY"})
+      if (r.has(key)) {
+        r.node(key);  // marks it as read: it is known, just not used
+        overridden = true;
+      }
+    if (overridden)
       warnings.push_back(r.where("T_imu_lidar") + ": given together with extrinsicRot/RPY/Trans; T_imu_lidar wins");
     readOwnExtrinsic(r, c.extrinsic);
   } else {
@@ -169,11 +175,11 @@ Config parseConfig(const std::string& yaml_text, const std::string& source,
     throw ConfigError(fmt::format("{}: not valid YAML (line {}: {})", source, e.mark.line + 1, e.msg));
   }
   // LIO-SAM nests everything under `lio_sam:`; a flat file is accepted too.
-  YAML::Node params = root;
-  std::string prefix;
-  if (root.IsMap() && root["lio_sam"]) {
-    params = root["lio_sam"];
-    prefix = "lio_sam/";
+  // (yaml-cpp's Node assignment overwrites the referenced node, so `params` is bound once.)
+  const bool nested = root.IsMap() && root["lio_sam"];
+  const YAML::Node params = nested ? root["lio_sam"] : root;
+  const std::string prefix = nested ? "lio_sam/" : "";
+  if (nested) {
     for (const auto& kv : root)
       if (kv.first.as<std::string>() != "lio_sam")
         spdlog::warn("{}: top-level key '{}' ignored (parameters live under lio_sam:)", source,
