@@ -1,0 +1,6 @@
+liosam_module(io
+  SOURCES ros_time.cpp pointcloud2_encoder.cpp bag_writer.cpp
+  DEPS liosam_core liosam_ros1_bag spdlog::spdlog fmt::fmt)
+liosam_test(io_test
+  SOURCES bag_writer_test.cpp
+  DEPS liosam_io)
