@@ -1,6 +1,7 @@
 liosam_module(io
-  SOURCES ros_time.cpp pointcloud2_encoder.cpp bag_writer.cpp
+  SOURCES ros_time.cpp point_field.cpp point_time.cpp pointcloud2_decoder.cpp
+    pointcloud2_encoder.cpp bag_writer.cpp
   DEPS liosam_core liosam_ros1_bag spdlog::spdlog fmt::fmt)
 liosam_test(io_test
-  SOURCES bag_writer_test.cpp
+  SOURCES bag_writer_test.cpp pointcloud2_decoder_test.cpp
   DEPS liosam_io)
