@@ -3,18 +3,13 @@
 // simulator. Every message's record time equals its header stamp (a stamp of 0 is recorded at
 // 1 ns, the smallest time rosbag accepts). Topics are stored as given.
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "liosam/core/types.hpp"
+#include "liosam/io/bag_error.hpp"
 #include "liosam/io/pointcloud2_encoder.hpp"
 
 namespace liosam::io {
-
-/// Thrown for a bag that cannot be opened, read or written; the message names the file.
-struct BagError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 class BagWriter {
  public:

@@ -1,0 +1,266 @@
+#include "liosam/io/bag_reader.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <spdlog/spdlog.h>
+
+#include "liosam/io/bag_file.hpp"
+#include "liosam/io/pointcloud2_decoder.hpp"
+#include "liosam/io/reorder_buffer.hpp"
+#include "liosam/io/ros_conversions.hpp"
+
+namespace liosam::io {
+namespace {
+
+constexpr const char* kPointCloud2 = "sensor_msgs/PointCloud2";
+constexpr const char* kImu = "sensor_msgs/Imu";
+constexpr const char* kNavSatFix = "sensor_msgs/NavSatFix";
+constexpr const char* kOdometry = "nav_msgs/Odometry";
+constexpr std::size_t kWarningsPerTopic = 5;  // then counted silently
+
+std::string withoutSlash(const std::string& topic) {
+  return !topic.empty() && topic.front() == '/' ? topic.substr(1) : topic;
+}
+
+bool supportedType(const std::string& type) {
+  return type == kPointCloud2 || type == kImu || type == kNavSatFix || type == kOdometry;
+}
+
+double seconds(const ros::Time& t) { return t.toSec(); }
+
+// Per-topic state of the stream.
+struct TopicState {
+  std::string requested_name;
+  std::optional<double> last_stamp;
+  std::size_t warnings = 0;
+};
+
+}  // namespace
+
+struct BagReader::Impl {
+  std::string path;
+  ReaderOptions options;
+  rosbag::Bag bag;
+  double start = 0.0, end = 0.0, current = 0.0;
+  std::unique_ptr<rosbag::View> view;
+  rosbag::View::iterator it;
+  std::map<std::string, TopicState> selected;  // by bag topic name
+  ReorderBuffer buffer{1.0, 0};
+  std::optional<double> last_delivered;
+  ReadStats stats;
+
+  std::string where(const std::string& topic, double t) const {
+    return fmt::format("bag '{}', topic '{}', t={:.6f}", path, topic, t);
+  }
+
+  void warn(TopicState& state, const std::string& text) {
+    if (state.warnings < kWarningsPerTopic) {
+      spdlog::warn("{}{}", text,
+                   ++state.warnings == kWarningsPerTopic ? " (further ones only counted)" : "");
+    }
+  }
+
+  void reject(TopicState& state, const std::string& what) {
+    if (!options.skip_bad_messages) throw BagError(what);
+    ++stats.skipped_bad;
+    warn(state, what + " - skipped");
+  }
+
+  std::optional<SensorData> convert(const rosbag::MessageInstance& m, TopicState& state);
+  void readOne();
+  SensorMessage deliver(SensorMessage message);
+};
+
+std::optional<SensorData> BagReader::Impl::convert(const rosbag::MessageInstance& m,
+                                                   TopicState& state) {
+  const std::string& type = m.getDataType();
+  const std::string at = where(m.getTopic(), seconds(m.getTime()));
+  if (type == kPointCloud2) {
+    const auto msg = m.instantiate<sensor_msgs::PointCloud2>();
+    if (!msg) throw BagError(at + ": cannot deserialize " + type);
+    try {
+      DecodedCloud cloud = decodeCloud(*msg, m.getTopic());
+      stats.cloud_points_in += cloud.stats.points_in;
+      stats.cloud_points_dropped += cloud.stats.dropped_nonfinite;
+      stats.cloud_invalid_ring += cloud.stats.invalid_ring;
+      return SensorData(std::move(cloud.scan));
+    } catch (const DecodeError& e) {
+      reject(state, "bag '" + path + "': " + e.what());
+      return std::nullopt;
+    }
+  }
+  std::optional<SensorData> data;
+  if (type == kImu) {
+    const auto msg = m.instantiate<sensor_msgs::Imu>();
+    if (!msg) throw BagError(at + ": cannot deserialize " + type);
+    if (auto s = toImuSample(*msg)) data = *s;
+  } else if (type == kNavSatFix) {
+    const auto msg = m.instantiate<sensor_msgs::NavSatFix>();
+    if (!msg) throw BagError(at + ": cannot deserialize " + type);
+    if (auto f = toGpsFix(*msg, options.unknown_gps_variance)) data = *f;
+  } else {
+    const auto msg = m.instantiate<nav_msgs::Odometry>();
+    if (!msg) throw BagError(at + ": cannot deserialize " + type);
+    if (auto f = toGpsFix(*msg, options.unknown_gps_variance)) data = *f;
+  }
+  if (!data) reject(state, at + ": " + type + " with non-finite values");
+  return data;
+}
+
+void BagReader::Impl::readOne() {
+  const rosbag::MessageInstance& m = *it;
+  const std::string& topic = m.getTopic();
+  const double record = seconds(m.getTime());
+  current = record;
+  TopicState& state = selected.at(topic);
+  std::optional<SensorData> data;
+  try {
+    data = convert(m, state);
+  } catch (const BagError&) {
+    throw;
+  } catch (const std::exception& e) {  // rosbag / deserialization on a corrupt record
+    throw BagError(where(topic, record) + ": bag is truncated or corrupt: " + e.what());
+  }
+  if (!data) return;
+  SensorMessage message{state.requested_name, std::move(*data)};
+  if (message.stamp() == 0.0) {
+    ++stats.zero_stamps;
+    std::visit([&](auto& d) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(d)>, LidarScan>) {
+        d.stamp = record;
+      } else {
+        d.t = record;
+      }
+    }, message.data);
+    warn(state, where(topic, record) + ": header stamp is 0, using the record time");
+  }
+  const double stamp = message.stamp();
+  if (state.last_stamp && stamp < *state.last_stamp) {
+    ++stats.backwards_stamps;
+    warn(state, fmt::format("{}: header stamp {:.6f} goes back {:.6f} s (delivered anyway)",
+                            where(topic, record), stamp, *state.last_stamp - stamp));
+  }
+  state.last_stamp = stamp;
+  buffer.push(std::move(message));
+}
+
+SensorMessage BagReader::Impl::deliver(SensorMessage message) {
+  const double stamp = message.stamp();
+  if (last_delivered && stamp < *last_delivered) ++stats.late;
+  last_delivered = last_delivered ? std::max(*last_delivered, stamp) : stamp;
+  switch (message.data.index()) {
+    case 0: ++stats.imu; break;
+    case 1: ++stats.clouds; break;
+    default: ++stats.gps; break;
+  }
+  return message;
+}
+
+BagReader::BagReader(const std::string& path, ReaderOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  impl_->options = options;
+  openBagForReading(impl_->bag, path);
+  try {
+    rosbag::View all(impl_->bag);
+    if (all.size() > 0) {
+      impl_->start = seconds(all.getBeginTime());
+      impl_->end = seconds(all.getEndTime());
+    }
+  } catch (const std::exception& e) {
+    throw BagError("bag '" + path + "' is truncated or corrupt: " + e.what());
+  }
+  impl_->current = impl_->start;
+}
+
+BagReader::~BagReader() = default;
+
+const std::string& BagReader::path() const { return impl_->path; }
+double BagReader::startTime() const { return impl_->start; }
+double BagReader::endTime() const { return impl_->end; }
+double BagReader::currentTime() const { return impl_->current; }
+const ReadStats& BagReader::stats() const { return impl_->stats; }
+
+std::vector<TopicInfo> BagReader::topics() const {
+  std::map<std::string, TopicInfo> by_name;
+  rosbag::View all(impl_->bag);
+  for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+    TopicInfo& info = by_name[c->topic];
+    info.name = c->topic;
+    if (info.type.empty()) {
+      info.type = c->datatype;
+    } else if (info.type.find(c->datatype) == std::string::npos) {
+      info.type += "|" + c->datatype;  // one topic recorded with several types
+    }
+  }
+  for (auto& [name, info] : by_name) {
+    rosbag::View one(impl_->bag, rosbag::TopicQuery(name));
+    info.count = one.size();
+    if (info.count > 0) {
+      info.first_time = seconds(one.getBeginTime());
+      info.last_time = seconds(one.getEndTime());
+    }
+  }
+  std::vector<TopicInfo> out;
+  for (auto& [name, info] : by_name) out.push_back(std::move(info));
+  return out;
+}
+
+void BagReader::selectTopics(const std::vector<std::string>& requested) {
+  const std::vector<TopicInfo> available = topics();
+  std::string listing;
+  for (const TopicInfo& t : available) {
+    listing += (listing.empty() ? "" : ", ") + t.name + " (" + t.type + ")";
+  }
+  if (listing.empty()) listing = "none";
+  std::map<std::string, TopicState> selected;
+  for (const std::string& wanted : requested) {
+    const auto match = std::find_if(available.begin(), available.end(), [&](const TopicInfo& t) {
+      return withoutSlash(t.name) == withoutSlash(wanted);
+    });
+    if (match == available.end()) {
+      throw BagError("bag '" + impl_->path + "' has no topic '" + wanted + "'; it has: " + listing);
+    }
+    if (!supportedType(match->type)) {
+      throw BagError("bag '" + impl_->path + "', topic '" + match->name + "' is " + match->type +
+                     "; supported: " + kPointCloud2 + ", " + kImu + ", " + kNavSatFix + ", " +
+                     kOdometry);
+    }
+    selected.emplace(match->name, TopicState{wanted, std::nullopt, 0});
+  }
+  std::vector<std::string> names;
+  for (const auto& [name, state] : selected) names.push_back(name);
+  impl_->selected = std::move(selected);
+  impl_->view = std::make_unique<rosbag::View>(impl_->bag, rosbag::TopicQuery(names));
+  impl_->it = impl_->view->begin();
+  impl_->buffer = ReorderBuffer(impl_->options.reorder_window, impl_->options.reorder_max_bytes);
+  impl_->last_delivered.reset();
+  impl_->stats = ReadStats{};
+  impl_->current = impl_->start;
+}
+
+std::optional<SensorMessage> BagReader::next() {
+  Impl& d = *impl_;
+  if (!d.view) throw BagError("bag '" + d.path + "': next() called before selectTopics()");
+  while (true) {
+    if (auto ready = d.buffer.popReady()) return d.deliver(std::move(*ready));
+    if (d.it == d.view->end()) break;
+    d.readOne();
+    try {
+      ++d.it;
+    } catch (const std::exception& e) {
+      throw BagError("bag '" + d.path + "' is truncated or corrupt after t=" +
+                     fmt::format("{:.6f}", d.current) + ": " + e.what());
+    }
+  }
+  if (auto rest = d.buffer.popOldest()) return d.deliver(std::move(*rest));
+  return std::nullopt;
+}
+
+}  // namespace liosam::io

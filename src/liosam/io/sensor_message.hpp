@@ -1,0 +1,31 @@
+#pragma once
+// One decoded measurement from a bag, with the topic it came from.
+#include <string>
+#include <variant>
+
+#include "liosam/core/types.hpp"
+
+namespace liosam::io {
+
+using SensorData = std::variant<ImuSample, LidarScan, GpsFix>;
+
+struct SensorMessage {
+  std::string topic;  // spelled as the caller requested it (with or without leading '/')
+  SensorData data;
+
+  /// The header stamp, seconds.
+  double stamp() const {
+    return std::visit(
+        [](const auto& d) {
+          using T = std::decay_t<decltype(d)>;
+          if constexpr (std::is_same_v<T, LidarScan>) {
+            return d.stamp;
+          } else {
+            return d.t;
+          }
+        },
+        data);
+  }
+};
+
+}  // namespace liosam::io
