@@ -1,0 +1,69 @@
+#pragma once
+// Scan-to-map correspondences as LIO-SAM/LOAM define them, for one pose guess:
+//  - an edge point is matched to the line through its 5 nearest edge-map points when their
+//    scatter is line-like (largest eigenvalue > edge_eigen_ratio x the middle one);
+//  - a planar point is matched to the plane fitted (PCA) through its 5 nearest planar-map
+//    points, unless one of them lies more than plane_max_deviation off that plane.
+// All 5 neighbours lie within the map's search radius (1 m by default, LIO-SAM's test).
+//
+// Residuals (metres, world frame), for p = T_world_lidar * point_lidar:
+//   line:  r = u x (p - a)   (3-vector, |r| = distance to the line; same normal equations
+//                             as the 2-D perpendicular residual, no square root at r = 0)
+//   plane: r = n . p + d     (signed distance)
+// Robust kernel: Cauchy, weight w = 1 / (1 + (|r| / kernel_scale)^2) evaluated at the pose
+// of association and held fixed until the next association (iteratively reweighted least
+// squares), so a scan's cost is sum_i w_i |r_i|^2 / sigma^2. Correspondences with
+// |r| > max_residual are dropped.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "liosam/registration/local_map.hpp"
+#include "liosam/registration/point_cloud.hpp"
+
+namespace liosam::registration {
+
+struct LineCorrespondence {
+  Eigen::Vector3d point_lidar;  // the scan's edge point, lidar frame
+  Eigen::Vector3d line_point;   // a point of the map line (neighbours' centroid), world
+  Eigen::Vector3d direction;    // unit direction of the map line, world
+  double weight = 1.0;          // robust-kernel weight
+};
+
+struct PlaneCorrespondence {
+  Eigen::Vector3d point_lidar;  // the scan's planar point, lidar frame
+  Eigen::Vector3d normal;       // unit normal of the map plane n . x + offset = 0, world
+  double offset = 0.0;
+  double weight = 1.0;
+};
+
+struct Correspondences {
+  std::vector<LineCorrespondence> lines;
+  std::vector<PlaneCorrespondence> planes;
+  int size() const { return static_cast<int>(lines.size() + planes.size()); }
+};
+
+struct AssociationParams {
+  int neighbors = 5;                 // LIO-SAM: 5
+  double edge_eigen_ratio = 3.0;     // lambda1 > ratio * lambda2
+  double plane_max_deviation = 0.2;  // m
+  double kernel_scale = 0.1;         // m, Cauchy scale
+  double max_residual = 1.0;         // m
+  bool parallel = true;              // TBB over points, same result as sequential
+};
+
+/// The correspondences of a scan's features (lidar frame) at pose T_world_lidar, in the order
+/// of the input points (edges, then planes). Bit-identical with and without `parallel`.
+Correspondences findCorrespondences(const LocalMap& map, const PointCloud& edges_lidar,
+                                    const PointCloud& planes_lidar,
+                                    const Eigen::Isometry3d& T_world_lidar,
+                                    const AssociationParams& params = {});
+
+/// Cauchy weight of a residual norm.
+inline double robustWeight(double residual_norm, double kernel_scale) {
+  const double x = residual_norm / kernel_scale;
+  return 1.0 / (1.0 + x * x);
+}
+
+}  // namespace liosam::registration

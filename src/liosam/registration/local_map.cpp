@@ -1,0 +1,60 @@
+#include "liosam/registration/local_map.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace liosam::registration {
+
+LocalMapParams localMapParamsFrom(const Config& config) {
+  LocalMapParams params;
+  params.edge_leaf = config.features.mapping_corner_leaf;
+  params.plane_leaf = config.features.mapping_surf_leaf;
+  params.max_keyframes = config.mapping.sub_keyframes;
+  return params;
+}
+
+LocalMap::LocalMap(const LocalMapParams& params)
+    : params_(params),
+      edges_(params.edge_leaf, params.search_radius),
+      planes_(params.plane_leaf, params.search_radius) {
+  if (params.max_keyframes < 0) {
+    throw std::invalid_argument("LocalMap: max_keyframes must be >= 0");
+  }
+}
+
+void LocalMap::addKeyframe(int id, const PointCloud& edges_world,
+                           const PointCloud& planes_world) {
+  if (contains(id)) throw std::invalid_argument("LocalMap::addKeyframe: id already in the map");
+  edges_.add(id, edges_world);
+  planes_.add(id, planes_world);
+  order_.push_back(id);
+  while (params_.max_keyframes > 0 && static_cast<int>(order_.size()) > params_.max_keyframes) {
+    removeKeyframe(order_.front());
+  }
+}
+
+bool LocalMap::removeKeyframe(int id) {
+  if (!edges_.remove(id)) return false;
+  planes_.remove(id);
+  order_.erase(std::find(order_.begin(), order_.end(), id));
+  return true;
+}
+
+void LocalMap::rebuild(const std::vector<KeyframeFeatures>& keyframes) {
+  clear();
+  const std::size_t kept = params_.max_keyframes > 0
+                               ? std::min(keyframes.size(),
+                                          static_cast<std::size_t>(params_.max_keyframes))
+                               : keyframes.size();
+  for (std::size_t i = keyframes.size() - kept; i < keyframes.size(); ++i) {
+    addKeyframe(keyframes[i]);
+  }
+}
+
+void LocalMap::clear() {
+  edges_.clear();
+  planes_.clear();
+  order_.clear();
+}
+
+}  // namespace liosam::registration

@@ -1,0 +1,85 @@
+#include "liosam/registration/scan_matcher.hpp"
+
+#include <cmath>
+
+#include "liosam/core/so3.hpp"
+#include "liosam/registration/residuals.hpp"
+
+namespace liosam::registration {
+
+MatcherParams matcherParamsFrom(const Config& config) {
+  MatcherParams params;
+  params.max_iterations = config.mapping.max_iterations;
+  return params;
+}
+
+NormalEquations buildNormalEquations(const Correspondences& correspondences,
+                                     const Pose& T_world_lidar) {
+  const Eigen::Matrix3d R = T_world_lidar.linear();
+  const Eigen::Vector3d t = T_world_lidar.translation();
+  NormalEquations ne;
+  Matrix36d J3;
+  for (const LineCorrespondence& c : correspondences.lines) {
+    const Eigen::Vector3d r = lineResidual(c, R, t, c.point_lidar, &J3);
+    const Matrix6d JtJ = J3.transpose() * J3;
+    ne.H.noalias() += c.weight * JtJ;
+    ne.H_unweighted += JtJ;
+    ne.g.noalias() += c.weight * J3.transpose() * r;
+    ne.squared_residuals += r.squaredNorm();
+  }
+  Matrix16d J1;
+  for (const PlaneCorrespondence& c : correspondences.planes) {
+    const double r = planeResidual(c, R, t, c.point_lidar, &J1);
+    const Matrix6d JtJ = J1.transpose() * J1;
+    ne.H.noalias() += c.weight * JtJ;
+    ne.H_unweighted += JtJ;
+    ne.g.noalias() += (c.weight * r) * J1.transpose();
+    ne.squared_residuals += r * r;
+  }
+  return ne;
+}
+
+Pose applyIncrement(const Pose& T, const Vector6d& increment) {
+  const Quat q = (Quat(T.linear()) * so3::exp<double>(increment.tail<3>())).normalized();
+  Pose out = Pose::Identity();
+  out.linear() = q.toRotationMatrix();
+  out.translation() = T.translation() + increment.head<3>();
+  return out;
+}
+
+RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lidar,
+                                const PointCloud& planes_lidar, const Pose& T_world_lidar_guess,
+                                const MatcherParams& params) {
+  RegistrationResult result;
+  result.T_world_lidar = T_world_lidar_guess;
+  Correspondences correspondences;
+  Matrix6d keep = Matrix6d::Identity();  // I - P, projector on the constrained directions
+  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+    Correspondences current = findCorrespondences(map, edges_lidar, planes_lidar,
+                                                  result.T_world_lidar, params.association);
+    if (current.size() < params.min_correspondences) break;
+    correspondences = std::move(current);
+    const NormalEquations ne = buildNormalEquations(correspondences, result.T_world_lidar);
+    if (iteration == 0) {
+      result.degeneracy = analyzeDegeneracy(ne.H_unweighted, params.degeneracy_threshold);
+      keep -= result.degeneracy.projector;
+    }
+    const Vector6d step = keep * solveNormalEquations(ne.H, ne.g);
+    result.T_world_lidar = applyIncrement(result.T_world_lidar, step);
+    result.iterations = iteration + 1;
+    if (step.head<3>().norm() < params.translation_tolerance &&
+        step.tail<3>().norm() < params.rotation_tolerance) {
+      result.converged = true;
+      break;
+    }
+  }
+  if (correspondences.size() == 0) return result;
+  const NormalEquations at_solution = buildNormalEquations(correspondences, result.T_world_lidar);
+  result.information = at_solution.H / (params.point_sigma * params.point_sigma);
+  result.edge_correspondences = static_cast<int>(correspondences.lines.size());
+  result.plane_correspondences = static_cast<int>(correspondences.planes.size());
+  result.fitness = std::sqrt(at_solution.squared_residuals / correspondences.size());
+  return result;
+}
+
+}  // namespace liosam::registration

@@ -1,0 +1,123 @@
+#include "liosam/registration/scan_matcher.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "liosam/core/so3.hpp"
+#include "liosam/registration/test_scene.hpp"
+
+namespace liosam::registration {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+double rotationError(const Pose& a, const Pose& b) {
+  return so3::log(Eigen::Matrix3d(a.linear().transpose() * b.linear())).norm();
+}
+
+class StreetRegistration : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = std::make_unique<test_scene::Scene>(test_scene::street());
+    map_ = std::make_unique<LocalMap>(test_scene::mapAlong(*scene_, 0.0, 25));
+    truth_ = test_scene::poseAlong(25.4);
+    features_ = std::make_unique<test_scene::Features>(test_scene::scan(*scene_, truth_, 77));
+  }
+  static void TearDownTestSuite() {
+    map_.reset();
+    scene_.reset();
+    features_.reset();
+  }
+  static std::unique_ptr<test_scene::Scene> scene_;
+  static std::unique_ptr<LocalMap> map_;
+  static std::unique_ptr<test_scene::Features> features_;
+  static Pose truth_;
+};
+std::unique_ptr<test_scene::Scene> StreetRegistration::scene_;
+std::unique_ptr<LocalMap> StreetRegistration::map_;
+std::unique_ptr<test_scene::Features> StreetRegistration::features_;
+Pose StreetRegistration::truth_;
+
+TEST_F(StreetRegistration, SceneLooksLikeAVelodyneFeatureSet) {
+  EXPECT_GT(features_->edges.size(), 100u);
+  EXPECT_GT(features_->planes.size(), 1000u);
+  EXPECT_GT(map_->planes().size(), 5000u);
+}
+
+TEST_F(StreetRegistration, RecoversAPerturbationOfHalfAMetreAndFiveDegrees) {
+  const Pose guess = test_scene::perturb(truth_, 0.5, 5.0 * kDeg);
+  const RegistrationResult r = registerScan(*map_, features_->edges, features_->planes, guess);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT((r.T_world_lidar.translation() - truth_.translation()).norm(), 0.01);
+  EXPECT_LT(rotationError(r.T_world_lidar, truth_), 0.05 * kDeg);
+  EXPECT_GT(r.edge_correspondences, 50);
+  EXPECT_GT(r.plane_correspondences, 500);
+  EXPECT_LT(r.fitness, 0.05);
+  EXPECT_FALSE(r.degeneracy.degenerate());
+  EXPECT_GT(r.iterations, 1);
+  // Information: symmetric positive definite in the tangent [dp, dtheta].
+  EXPECT_TRUE(r.information.isApprox(r.information.transpose()));
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix6d>(r.information).eigenvalues()(0), 0.0);
+}
+
+TEST_F(StreetRegistration, RepeatedAndParallelRunsAreBitIdentical) {
+  const Pose guess = test_scene::perturb(truth_, 0.3, 2.0 * kDeg);
+  MatcherParams sequential;
+  sequential.association.parallel = false;
+  const RegistrationResult a = registerScan(*map_, features_->edges, features_->planes, guess);
+  const RegistrationResult b = registerScan(*map_, features_->edges, features_->planes, guess);
+  const RegistrationResult c =
+      registerScan(*map_, features_->edges, features_->planes, guess, sequential);
+  for (const RegistrationResult* other : {&b, &c}) {
+    EXPECT_EQ(a.T_world_lidar.matrix(), other->T_world_lidar.matrix());
+    EXPECT_EQ(a.information, other->information);
+    EXPECT_EQ(a.iterations, other->iterations);
+    EXPECT_EQ(a.fitness, other->fitness);
+    EXPECT_EQ(a.plane_correspondences, other->plane_correspondences);
+  }
+}
+
+TEST_F(StreetRegistration, TooFewCorrespondencesKeepsTheGuess) {
+  const Pose far_away = test_scene::perturb(truth_, 200.0, 0.0);
+  const RegistrationResult r = registerScan(*map_, features_->edges, features_->planes, far_away);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(r.T_world_lidar.matrix(), far_away.matrix());
+  EXPECT_EQ(r.information, Matrix6d::Zero());
+}
+
+TEST(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
+  const test_scene::Scene scene = test_scene::corridor();
+  const LocalMap map = test_scene::mapAlong(scene, 0.0, 25);
+  const Pose truth = test_scene::poseAlong(25.4);
+  const test_scene::Features features = test_scene::scan(scene, truth, 5);
+  Pose guess = truth;
+  guess.translation() += Eigen::Vector3d(0.3, 0.1, -0.1);
+  const RegistrationResult r = registerScan(map, features.edges, features.planes, guess);
+  ASSERT_EQ(r.degeneracy.count, 1);
+  const Vector6d axis = r.degeneracy.eigenvectors.col(0);
+  EXPECT_GT(std::abs(axis(0)), 0.99);  // translation along the corridor (world x)
+  EXPECT_LT(r.degeneracy.eigenvalues(0), 100.0);
+  EXPECT_GT(r.degeneracy.eigenvalues(1), 100.0);
+  // Across the corridor the scan corrects the guess; along it the guess is kept.
+  EXPECT_LT(std::abs(r.T_world_lidar.translation().y() - truth.translation().y()), 0.01);
+  EXPECT_LT(std::abs(r.T_world_lidar.translation().z() - truth.translation().z()), 0.01);
+  EXPECT_NEAR(r.T_world_lidar.translation().x(), guess.translation().x(), 0.01);
+}
+
+TEST(ApplyIncrement, IsTranslationPlusRightRotation) {
+  Vector6d step;
+  step << 0.1, -0.2, 0.3, 0.01, 0.02, -0.03;
+  const Pose T = test_scene::poseAlong(3.0);
+  const Pose out = applyIncrement(T, step);
+  EXPECT_TRUE(out.translation().isApprox(T.translation() + step.head<3>()));
+  const Eigen::Matrix3d expected =
+      T.linear() * so3::exp<double>(Eigen::Vector3d(step.tail<3>())).toRotationMatrix();
+  EXPECT_TRUE(out.linear().isApprox(expected, 1e-12));
+}
+
+}  // namespace
+}  // namespace liosam::registration

@@ -1,0 +1,66 @@
+#include "liosam/registration/voxel_downsample.hpp"
+
+#include <cstdint>
+#include <unordered_map>
+
+#include "liosam/registration/voxel_key.hpp"
+
+namespace liosam::registration {
+
+namespace {
+
+/// Index of the voxel of each point, numbered by first appearance.
+template <typename Points, typename Position>
+std::vector<std::uint32_t> voxelIndices(const Points& points, double leaf, Position position,
+                                        std::size_t* voxel_count) {
+  const double inverse_leaf = 1.0 / leaf;
+  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_of;
+  index_of.reserve(points.size());
+  std::vector<std::uint32_t> indices;
+  indices.reserve(points.size());
+  for (const auto& point : points) {
+    const Eigen::Vector3d p = position(point);
+    const VoxelKey key = voxelKeyOf(p.x(), p.y(), p.z(), inverse_leaf);
+    const auto next = static_cast<std::uint32_t>(index_of.size());
+    indices.push_back(index_of.try_emplace(key, next).first->second);
+  }
+  *voxel_count = index_of.size();
+  return indices;
+}
+
+}  // namespace
+
+PointCloud voxelDownsample(const PointCloud& points, double leaf) {
+  if (leaf <= 0.0) return points;
+  std::size_t voxel_count = 0;
+  const auto indices = voxelIndices(
+      points, leaf, [](const Eigen::Vector3f& p) { return p.cast<double>().eval(); },
+      &voxel_count);
+  std::vector<Eigen::Vector3d> sums(voxel_count, Eigen::Vector3d::Zero());
+  std::vector<std::uint32_t> counts(voxel_count, 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    sums[indices[i]] += points[i].cast<double>();
+    ++counts[indices[i]];
+  }
+  PointCloud out(voxel_count);
+  for (std::size_t v = 0; v < voxel_count; ++v) {
+    out[v] = (sums[v] / static_cast<double>(counts[v])).cast<float>();
+  }
+  return out;
+}
+
+std::vector<LidarPoint> voxelDownsample(const std::vector<LidarPoint>& points, double leaf) {
+  if (leaf <= 0.0) return points;
+  std::size_t voxel_count = 0;
+  const auto indices = voxelIndices(
+      points, leaf, [](const LidarPoint& p) { return Eigen::Vector3d(p.x, p.y, p.z); },
+      &voxel_count);
+  std::vector<LidarPoint> out;
+  out.reserve(voxel_count);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (indices[i] == out.size()) out.push_back(points[i]);
+  }
+  return out;
+}
+
+}  // namespace liosam::registration

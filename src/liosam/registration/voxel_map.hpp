@@ -1,0 +1,95 @@
+#pragma once
+// VoxelMap: one downsampled feature map (edges or planes) in the world frame, updated
+// incrementally one keyframe at a time, with exact radius-bounded k-nearest-neighbour search.
+//
+// Why a voxel hash map and not a kd-tree: LIO-SAM rebuilds a kd-tree over the concatenated
+// sub-keyframes for every scan (REFERENCE.md weakness 11). Here adding or removing a
+// keyframe costs O(points of that keyframe) and a query costs O(points in the few cells
+// around it), independent of the map size. The matcher only accepts neighbours within ~1 m
+// (LIO-SAM's test on the 5th neighbour), so a search bounded by that radius loses nothing.
+// registration_benchmark compares it with nanoflann's static and dynamic kd-trees.
+//
+// Structure: two nested world-anchored grids. The *leaf* grid (leaf size, e.g. 0.2 m edges,
+// 0.4 m planes) holds one map point per occupied leaf: the centroid of every keyframe point
+// that fell in it (LIO-SAM's VoxelGrid over the merged sub-keyframes). Each leaf keeps the
+// per-keyframe sums, so removing a keyframe subtracts exactly its points. The leaves are
+// stored in a hash map of *cells* (an integer number of leaves wide, at least the search
+// radius), each holding its leaves' points contiguously for the search.
+//
+// Determinism: a leaf's centroid is summed over keyframes in increasing id order, and knn
+// orders its results by (distance, x, y, z), so results depend only on the set of keyframes
+// in the map, not on the order of insertions and removals nor on hash iteration order.
+#include <array>
+#include <cstddef>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "liosam/registration/point_cloud.hpp"
+#include "liosam/registration/voxel_key.hpp"
+
+namespace liosam::registration {
+
+/// The k nearest map points of a query, nearest first, all within the search radius.
+struct Neighbors {
+  static constexpr int kCapacity = 16;
+  std::array<Eigen::Vector3d, kCapacity> points;
+  std::array<double, kCapacity> squared_distances;
+  int size = 0;
+};
+
+class VoxelMap {
+ public:
+  /// `leaf` is the downsampling leaf (m); knn finds every map point within
+  /// `search_radius` (m) of the query. Throws std::invalid_argument unless both are > 0.
+  VoxelMap(double leaf, double search_radius);
+
+  /// Adds keyframe `id`'s world-frame points. Throws std::invalid_argument if `id` is
+  /// already in the map. Cost O(points.size()).
+  void add(int id, const PointCloud& points_world);
+  /// Removes keyframe `id`'s points; returns false (and changes nothing) if it is absent.
+  bool remove(int id);
+  void clear();
+
+  bool contains(int id) const { return keyframe_leaves_.count(id) != 0; }
+  std::size_t size() const { return point_count_; }
+  double leaf() const { return leaf_; }
+  double searchRadius() const { return search_radius_; }
+
+  /// The min(k, n) nearest map points among the n within searchRadius() of `query`, exact
+  /// (every cell overlapping the search ball is scanned); ties broken by x, y, z.
+  /// Throws std::invalid_argument unless 0 < k <= Neighbors::kCapacity.
+  Neighbors knn(const Eigen::Vector3d& query, int k = 5) const;
+
+  /// Every map point, sorted by leaf, for tests and export. O(map).
+  PointCloud points() const;
+
+ private:
+  struct Contribution {
+    int keyframe;
+    Eigen::Vector3d sum;
+    int count;
+  };
+  struct Leaf {
+    VoxelKey key;
+    std::vector<Contribution> contributions;  // sorted by keyframe id
+  };
+  struct Cell {
+    std::vector<Eigen::Vector3f> points;  // points[i] is the centroid of leaves[i]
+    std::vector<Leaf> leaves;
+  };
+
+  VoxelKey cellOf(const VoxelKey& leaf_key) const;
+  static Eigen::Vector3f centroid(const Leaf& leaf);
+
+  double leaf_;
+  double search_radius_;
+  int leaves_per_cell_;
+  double cell_size_;
+  std::unordered_map<VoxelKey, Cell, VoxelKeyHash> cells_;
+  std::unordered_map<int, std::vector<VoxelKey>> keyframe_leaves_;
+  std::size_t point_count_ = 0;
+};
+
+}  // namespace liosam::registration
