@@ -1,0 +1,26 @@
+liosam_module(frontend
+  SOURCES
+    beam_table.cpp
+    deskew.cpp
+    feature_extraction.cpp
+    front_end.cpp
+    neighbourhood_features.cpp
+    projection.cpp
+    ring_time_inference.cpp
+    smoothness.cpp
+    voxel_downsample.cpp
+  DEPS liosam_core nanoflann::nanoflann)
+
+liosam_test(frontend_test
+  SOURCES
+    beam_table_test.cpp
+    deskew_test.cpp
+    feature_extraction_test.cpp
+    front_end_test.cpp
+    neighbourhood_features_test.cpp
+    projection_test.cpp
+    ring_time_inference_test.cpp
+    smoothness_test.cpp
+    test_scene.cpp
+    voxel_downsample_test.cpp
+  DEPS liosam_frontend)

@@ -1,0 +1,33 @@
+#pragma once
+// LOAM / LIO-SAM feature selection on a spinning lidar's range image. Each ring is split
+// into 6 equal sectors (by point count); in each, the points of largest smoothness above
+// edge_threshold become edges (at most 20 per sector, sharpest first), and each picked edge
+// suppresses its neighbours (up to 5 each side, stopping at a gap > 10 columns). Every
+// other reliable point with smoothness below surf_threshold is a planar point; the planar
+// points are voxel-downsampled with leaf odometry_surf_leaf.
+#include "liosam/core/config.hpp"
+#include "liosam/frontend/point_cloud.hpp"
+#include "liosam/frontend/projection.hpp"
+#include "liosam/frontend/smoothness.hpp"
+
+namespace liosam::frontend {
+
+struct SectorParams {
+  int sectors = 6;
+  int max_edges_per_sector = 20;
+  int suppression_max_column_gap = 10;
+};
+
+struct FeatureSet {
+  PointCloud edges;
+  PointCloud planes;               // downsampled
+  std::size_t unreliable = 0;      // points rejected (no window, occlusion, parallel beam)
+  std::size_t plane_candidates = 0;  // planar points before downsampling
+};
+
+/// `points` holds the coordinates to output for scan.points (same order), e.g. de-skewed.
+FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& points,
+                               const FeatureConfig& config, const SmoothnessParams& smoothness = {},
+                               const SectorParams& sectors = {});
+
+}  // namespace liosam::frontend

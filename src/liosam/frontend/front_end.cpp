@@ -1,0 +1,172 @@
+#include "liosam/frontend/front_end.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "liosam/frontend/feature_extraction.hpp"
+#include "liosam/frontend/neighbourhood_features.hpp"
+#include "liosam/frontend/projection.hpp"
+#include "liosam/frontend/ring_time_inference.hpp"
+
+namespace liosam::frontend {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void checkConfig(const LidarConfig& lidar, double stamp) {
+  const auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("front end, scan at t=" + std::to_string(stamp) + ": " + what);
+  };
+  if (lidar.n_scan < 1) fail("N_SCAN must be >= 1");
+  if (lidar.horizon_scan < 1) fail("Horizon_SCAN must be >= 1");
+  if (lidar.downsample_rate < 1) fail("downsampleRate must be >= 1");
+  if (!(lidar.scan_period > 0.0)) fail("scan period must be > 0");
+  if (!(lidar.min_range >= 0.0 && lidar.max_range > lidar.min_range)) {
+    fail("need 0 <= lidarMinRange < lidarMaxRange");
+  }
+}
+
+bool finiteXyz(const LidarPoint& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+/// Drops unusable points; returns whether the remaining points carry usable times.
+bool cleanPoints(const LidarScan& scan, double scan_period, std::vector<LidarPoint>* out,
+                 FrontEndStats* stats) {
+  const float max_time = static_cast<float>(2.0 * scan_period);
+  const auto time_ok = [&](const LidarPoint& p) {
+    return std::isfinite(p.time) && std::abs(p.time) <= max_time;
+  };
+  const bool has_time =
+      scan.has_time && std::any_of(scan.points.begin(), scan.points.end(), time_ok);
+  out->reserve(scan.points.size());
+  for (const LidarPoint& p : scan.points) {
+    if (!finiteXyz(p) || (has_time && !time_ok(p))) {
+      ++stats->invalid_points;
+      continue;
+    }
+    out->push_back(p);
+  }
+  return has_time;
+}
+
+std::vector<ProjectedPoint> pointsInRange(const std::vector<LidarPoint>& points,
+                                          const LidarConfig& lidar, FrontEndStats* stats) {
+  std::vector<ProjectedPoint> kept;
+  kept.reserve(points.size());
+  for (const LidarPoint& p : points) {
+    const Eigen::Vector3f xyz(p.x, p.y, p.z);
+    const double range = xyz.cast<double>().norm();
+    if (range < lidar.min_range || range > lidar.max_range) {
+      ++stats->out_of_range;
+      continue;
+    }
+    kept.push_back({xyz, static_cast<float>(range), p.time, 0, p.intensity});
+  }
+  return kept;
+}
+
+std::optional<ScanMotion> chooseMotion(const Trajectory& imu_poses, const Pose& T_imu_lidar,
+                                       const std::optional<ConstantVelocity>& fallback,
+                                       double stamp, double first, double last,
+                                       DeskewSource* source) {
+  if (auto motion = motionFromTrajectory(imu_poses, T_imu_lidar, stamp, first, last,
+                                         kMaxTrajectoryExtrapolation)) {
+    *source = DeskewSource::ImuTrajectory;
+    return motion;
+  }
+  if (fallback) {
+    *source = DeskewSource::ConstantVelocity;
+    return motionFromConstantVelocity(*fallback, T_imu_lidar, first, last);
+  }
+  *source = DeskewSource::None;
+  return std::nullopt;
+}
+
+}  // namespace
+
+FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
+                           const Pose& T_imu_lidar, const Config& config,
+                           const std::optional<ConstantVelocity>& fallback) {
+  const LidarConfig& lidar = config.lidar;
+  checkConfig(lidar, scan.stamp);
+  FrontEndResult result;
+  FrontEndStats& stats = result.stats;
+  stats.input_points = scan.points.size();
+
+  auto start = Clock::now();
+  std::vector<LidarPoint> points;
+  const bool has_time = cleanPoints(scan, lidar.scan_period, &points, &stats);
+  stats.ring_free_features = lidar.type == LidarType::Livox;
+  if (!stats.ring_free_features && !scan.has_ring) {
+    stats.rings_inferred = true;
+    stats.ring_free_features = inferRings(points, lidar).source == RingInference::Source::None;
+  }
+  if (!has_time) {
+    stats.times_inferred = true;
+    if (stats.ring_free_features) {
+      inferTimesFromOrder(points, lidar.scan_period);
+    } else {
+      stats.firing_order = inferTimesFromAzimuth(points, lidar).firing_order;
+    }
+  }
+  stats.inference_ms = msSince(start);
+
+  start = Clock::now();
+  ProjectedScan projected;
+  if (stats.ring_free_features) {
+    projected.points = pointsInRange(points, lidar, &stats);
+  } else {
+    ProjectionCounts counts;
+    projected = projectToRangeImage(points, lidar, &counts);
+    stats.invalid_points += counts.invalid;
+    stats.out_of_range += counts.out_of_range;
+    stats.skipped_ring += counts.skipped_ring;
+    stats.cell_conflicts += counts.cell_conflicts;
+  }
+  stats.kept_points = projected.points.size();
+  stats.projection_ms = msSince(start);
+  result.scan_start_time = result.scan_end_time = scan.stamp;
+  if (projected.points.empty()) return result;
+
+  start = Clock::now();
+  const auto [first, last] = std::minmax_element(
+      projected.points.begin(), projected.points.end(),
+      [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.time < b.time; });
+  const double t_first = first->time;
+  const double t_last = last->time;
+  result.scan_start_time = scan.stamp + t_first;
+  result.scan_end_time = scan.stamp + t_last;
+  const std::optional<ScanMotion> motion =
+      chooseMotion(imu_poses, T_imu_lidar, fallback, scan.stamp, t_first, t_last, &stats.deskew);
+  PointCloud& cloud = result.features.cloud;
+  if (motion) {
+    cloud = deskewToScanEnd(*motion, projected.points);
+  } else {
+    cloud.reserve(projected.points.size());
+    for (const auto& p : projected.points) cloud.push_back(p.xyz);
+  }
+  stats.deskew_ms = msSince(start);
+
+  start = Clock::now();
+  FeatureSet features = stats.ring_free_features
+                            ? extractNeighbourhoodFeatures(cloud, config.features)
+                            : extractRingFeatures(projected, cloud, config.features);
+  result.features.edges = std::move(features.edges);
+  result.features.planes = std::move(features.planes);
+  stats.unreliable_points = features.unreliable;
+  stats.plane_candidates = features.plane_candidates;
+  stats.edges = result.features.edges.size();
+  stats.planes = result.features.planes.size();
+  stats.features_ms = msSince(start);
+  return result;
+}
+
+}  // namespace liosam::frontend

@@ -1,0 +1,73 @@
+#pragma once
+// The lidar front end: one raw LidarScan -> de-skewed edge and planar features.
+//
+//   1. clean: points with non-finite coordinates, or a time field that is non-finite or
+//      farther than 2 scan periods from the stamp, are dropped and counted;
+//   2. infer `ring` / `time` when the cloud lacks them (ring_time_inference.hpp);
+//   3. project to the N_SCAN x Horizon_SCAN range image (projection.hpp) — spinning lidars;
+//      Livox clouds keep every point inside [min_range, max_range];
+//   4. de-skew every kept point into the lidar frame at the scan END (deskew.hpp), with
+//      the IMU-propagated trajectory, else the constant-velocity fallback, else not at all;
+//   5. features: LOAM smoothness on the rings (feature_extraction.hpp), or k-nearest-
+//      neighbour shape for Livox clouds and for clouds without beam structure
+//      (neighbourhood_features.hpp).
+// Everything is deterministic: the same input gives bit-identical output.
+#include <optional>
+
+#include "liosam/core/config.hpp"
+#include "liosam/core/types.hpp"
+#include "liosam/frontend/deskew.hpp"
+#include "liosam/frontend/point_cloud.hpp"
+
+namespace liosam::frontend {
+
+/// All clouds in the lidar frame at the scan-end time.
+struct Features {
+  PointCloud edges;
+  PointCloud planes;  // voxel-downsampled (FeatureConfig::odometry_surf_leaf)
+  PointCloud cloud;   // every de-skewed point kept (one per range-image cell), for the map
+};
+
+enum class DeskewSource { ImuTrajectory, ConstantVelocity, None };
+
+struct FrontEndStats {
+  std::size_t input_points = 0;
+  std::size_t invalid_points = 0;   // non-finite coordinates/time, time far off, bad ring
+  std::size_t out_of_range = 0;
+  std::size_t skipped_ring = 0;     // dropped by downsample_rate
+  std::size_t cell_conflicts = 0;   // points that lost their range-image cell to a closer one
+  std::size_t kept_points = 0;
+  bool rings_inferred = false;
+  bool times_inferred = false;
+  bool firing_order = false;        // times inferred from the point order
+  bool ring_free_features = false;  // neighbourhood features instead of ring smoothness
+  DeskewSource deskew = DeskewSource::None;
+  std::size_t unreliable_points = 0;
+  std::size_t plane_candidates = 0;
+  std::size_t edges = 0;
+  std::size_t planes = 0;
+  double inference_ms = 0.0;   // ring/time inference
+  double projection_ms = 0.0;
+  double deskew_ms = 0.0;
+  double features_ms = 0.0;
+};
+
+struct FrontEndResult {
+  Features features;
+  FrontEndStats stats;
+  double scan_start_time = 0.0;  // absolute s, time of the earliest kept point
+  double scan_end_time = 0.0;    // absolute s, time of the latest kept point: frame of the clouds
+};
+
+/// How far (s) the IMU trajectory may fall short of the scan at either end and still be
+/// used (extended at the end segments' rate); beyond it the fallback takes over.
+inline constexpr double kMaxTrajectoryExtrapolation = 0.005;
+
+/// `imu_poses` are T_world_imu covering the scan (may be empty); `fallback` is the body
+/// twist from the previous two scan poses (see constantVelocityFromPoses). Throws
+/// std::invalid_argument, naming the scan time, for an unusable LidarConfig.
+FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
+                           const Pose& T_imu_lidar, const Config& config,
+                           const std::optional<ConstantVelocity>& fallback);
+
+}  // namespace liosam::frontend
