@@ -69,47 +69,45 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals,
   const Mat3 Rj = sj.q.toRotationMatrix();
   const Vec3 r_R = res.r.segment<3>(0);
   const Mat3 Jr_inv = so3::rightJacobianInverse(r_R);
-  const Mat3 I = Mat3::Identity();
 
+  // Rows 9..14 of every raw Jacobian are zero or +-I on the bias columns, so only the
+  // rows 0..8 (J9) are formed and whitened: S J = S[:, 0:9] J9 (+- S[:, 9:15]).
+  const auto S9 = S.leftCols<9>();
   if (jacobians[0]) {
-    Eigen::Matrix<double, 15, 7> J = Eigen::Matrix<double, 15, 7>::Zero();
-    J.block<3, 3>(0, 3) = -Jr_inv * Rj.transpose() * Ri;
-    J.block<3, 3>(3, 3) = so3::hat(Vec3(RiT * res.dv_world));
-    J.block<3, 3>(6, 0) = -RiT;
-    J.block<3, 3>(6, 3) = so3::hat(Vec3(RiT * res.dp_world));
+    Eigen::Matrix<double, 9, 7> J9 = Eigen::Matrix<double, 9, 7>::Zero();
+    J9.block<3, 3>(0, 3) = -Jr_inv * Rj.transpose() * Ri;
+    J9.block<3, 3>(3, 3) = so3::hat(Vec3(RiT * res.dv_world));
+    J9.block<3, 3>(6, 0) = -RiT;
+    J9.block<3, 3>(6, 3) = so3::hat(Vec3(RiT * res.dp_world));
     Eigen::Map<Eigen::Matrix<double, 15, 7, Eigen::RowMajor>> out(jacobians[0]);
-    out = S * J;
+    out = S9 * J9;
   }
   if (jacobians[1]) {
     const Vec3 phi = pre.dR_dbg() * (si.bias.gyr - pre.linearizationBias().gyr);
-    Eigen::Matrix<double, 15, 9> J = Eigen::Matrix<double, 15, 9>::Zero();
-    J.block<3, 3>(0, 6) = -Jr_inv * res.E.toRotationMatrix().transpose() *
-                          so3::rightJacobian(phi) * pre.dR_dbg();
-    J.block<3, 3>(3, 0) = -RiT;
-    J.block<3, 3>(3, 3) = -pre.dV_dba();
-    J.block<3, 3>(3, 6) = -pre.dV_dbg();
-    J.block<3, 3>(6, 0) = -T * RiT;
-    J.block<3, 3>(6, 3) = -pre.dP_dba();
-    J.block<3, 3>(6, 6) = -pre.dP_dbg();
-    J.block<3, 3>(9, 3) = -I;
-    J.block<3, 3>(12, 6) = -I;
+    Eigen::Matrix<double, 9, 9> J9 = Eigen::Matrix<double, 9, 9>::Zero();
+    J9.block<3, 3>(0, 6) = -Jr_inv * res.E.toRotationMatrix().transpose() *
+                           so3::rightJacobian(phi) * pre.dR_dbg();
+    J9.block<3, 3>(3, 0) = -RiT;
+    J9.block<3, 3>(3, 3) = -pre.dV_dba();
+    J9.block<3, 3>(3, 6) = -pre.dV_dbg();
+    J9.block<3, 3>(6, 0) = -T * RiT;
+    J9.block<3, 3>(6, 3) = -pre.dP_dba();
+    J9.block<3, 3>(6, 6) = -pre.dP_dbg();
     Eigen::Map<Eigen::Matrix<double, 15, 9, Eigen::RowMajor>> out(jacobians[1]);
-    out = S * J;
+    out = S9 * J9;
+    out.rightCols<6>() -= S.rightCols<6>();  // r_ba, r_bg w.r.t. ba_i, bg_i: -I
   }
   if (jacobians[2]) {
-    Eigen::Matrix<double, 15, 7> J = Eigen::Matrix<double, 15, 7>::Zero();
-    J.block<3, 3>(0, 3) = Jr_inv;
-    J.block<3, 3>(6, 0) = RiT;
+    Eigen::Matrix<double, 9, 7> J9 = Eigen::Matrix<double, 9, 7>::Zero();
+    J9.block<3, 3>(0, 3) = Jr_inv;
+    J9.block<3, 3>(6, 0) = RiT;
     Eigen::Map<Eigen::Matrix<double, 15, 7, Eigen::RowMajor>> out(jacobians[2]);
-    out = S * J;
+    out = S9 * J9;
   }
   if (jacobians[3]) {
-    Eigen::Matrix<double, 15, 9> J = Eigen::Matrix<double, 15, 9>::Zero();
-    J.block<3, 3>(3, 0) = RiT;
-    J.block<3, 3>(9, 3) = I;
-    J.block<3, 3>(12, 6) = I;
     Eigen::Map<Eigen::Matrix<double, 15, 9, Eigen::RowMajor>> out(jacobians[3]);
-    out = S * J;
+    out.leftCols<3>() = S.middleCols<3>(3) * RiT;  // r_v w.r.t. v_j
+    out.rightCols<6>() = S.rightCols<6>();           // r_ba, r_bg w.r.t. ba_j, bg_j: +I
   }
   return true;
 }

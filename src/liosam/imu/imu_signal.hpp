@@ -11,10 +11,13 @@
 // linear). Where the samples do not reach an end of the integration window the nearest
 // sample is held constant (and the caller counts it as extrapolation).
 // Covariance and bias Jacobians use the first-order midpoint model (see preintegration.hpp).
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
-#include "liosam/core/types.hpp"
+#include "liosam/imu/nav_state.hpp"
 
 namespace liosam::imu {
 
@@ -48,5 +51,58 @@ ImuSample interpolateSample(const ImuSample& a, const ImuSample& b, double t);
 std::size_t keepIncreasing(std::vector<ImuSample>& samples);
 
 bool isFinite(const ImuSample& s);
+
+/// One integration step handed to a walker callback: bias-corrected readings at the step's
+/// start, middle and end, its length h, its end time, and whether the end is a sample time
+/// or the end of the window (not an inner split of a long interval).
+struct ImuStep {
+  ImuReading u0, um, u1;
+  double h = 0.0;
+  double t_end = 0.0;
+  bool at_sample_or_end = false;
+};
+
+/// Walks [t0, t1] over `samples` (strictly increasing, non-empty) in steps that end at every
+/// sample time inside the window and at t1; intervals longer than max_step are split evenly.
+/// Calls on_step(const ImuStep&) for each and returns the time not covered by samples
+/// (where the nearest sample was held).
+template <class OnStep>
+double walkSteps(const std::vector<ImuSample>& samples, double t0, double t1,
+                 const ImuBias& bias, double max_step, OnStep&& on_step) {
+  const auto n = static_cast<std::ptrdiff_t>(samples.size());
+  const auto correct = [&bias](const ImuReading& r) {
+    return ImuReading{r.gyro - bias.gyr, r.acc - bias.acc};
+  };
+  // k: index of the piece [s_k, s_k+1]; -1 before the first sample, n-1 after the last.
+  std::ptrdiff_t k = std::upper_bound(samples.begin(), samples.end(), t0,
+                                      [](double t, const ImuSample& x) { return t < x.t; }) -
+                     samples.begin() - 1;
+  double extrapolated = 0.0;
+  double ta = t0;
+  ImuStep step;
+  step.u1 = correct(readingAt(samples, k, ta));
+  while (ta < t1) {
+    const double piece_end =
+        k + 1 < n ? samples[k + 1].t : std::numeric_limits<double>::infinity();
+    const double tb = std::min(piece_end, t1);
+    if (k < 0 || k >= n - 1) extrapolated += tb - ta;
+    const int m = std::max(1, static_cast<int>(std::ceil((tb - ta) / max_step)));
+    const double h = (tb - ta) / m;
+    for (int i = 0; i < m; ++i) {
+      const double a = ta + i * h;
+      const double b = i + 1 == m ? tb : a + h;
+      step.u0 = step.u1;
+      step.um = correct(readingAt(samples, k, 0.5 * (a + b)));
+      step.u1 = correct(readingAt(samples, k, b));
+      step.h = b - a;
+      step.t_end = b;
+      step.at_sample_or_end = i + 1 == m;
+      on_step(step);
+    }
+    ta = tb;
+    ++k;
+  }
+  return extrapolated;
+}
 
 }  // namespace liosam::imu

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -18,6 +17,41 @@ using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Mat96 = Eigen::Matrix<double, 9, 6>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
+/// One step's transition of the error state [dphi, dv, dp] (F) and its coupling to the bias
+/// error [dba, dbg] (G), in 3x3 blocks (w, a: bias-corrected rate and force at the step's
+/// middle, R_mid = DR Exp(w h/2)):
+///   F = [[Phi, 0, 0], [Fv, I, 0], [Fv h/2, h I, I]]      Phi = Exp(w h)^T,
+///                                                         Fv = -h R_mid [a]x Exp(w h/2)^T
+///   G = [[0, Gg_phi], [Ga_v, Gg_v], [Ga_v h/2, Gg_p]]     Ga_v = -h R_mid,
+///        Gg_phi = -h Jr(w h), Gg_v = h^2/2 R_mid [a]x Jr(w h/2), Gg_p = h/2 Gg_v
+/// The same recurrence gives the bias Jacobians: J' = F J + G.
+struct StepTransition {
+  double h = 0.0;
+  Mat3 Phi, Fv, Ga_v, Gg_phi, Gg_v, Gg_p;
+
+  template <int N>
+  Eigen::Matrix<double, 9, N> timesF(const Eigen::Matrix<double, 9, N>& X) const {
+    Eigen::Matrix<double, 9, N> Y;
+    const auto Xphi = X.template topRows<3>();
+    const auto Xv = X.template middleRows<3>(3);
+    Y.template topRows<3>() = Phi * Xphi;
+    Y.template middleRows<3>(3) = Fv * Xphi + Xv;
+    Y.template bottomRows<3>() = (0.5 * h) * (Fv * Xphi) + h * Xv + X.template bottomRows<3>();
+    return Y;
+  }
+  template <int N>
+  Eigen::Matrix<double, 9, N> timesG(const Eigen::Matrix<double, 6, N>& X) const {
+    Eigen::Matrix<double, 9, N> Y;
+    const auto Xa = X.template topRows<3>();
+    const auto Xg = X.template bottomRows<3>();
+    const Eigen::Matrix<double, 3, N> GaXa = Ga_v * Xa;
+    Y.template topRows<3>() = Gg_phi * Xg;
+    Y.template middleRows<3>(3) = GaXa + Gg_v * Xg;
+    Y.template bottomRows<3>() = (0.5 * h) * GaXa + Gg_p * Xg;
+    return Y;
+  }
+};
+
 /// Keeps the samples the signal needs around [t0, t1]: two beyond each end for the cubic.
 void trimTo(std::vector<ImuSample>& s, double t0, double t1) {
   const auto first_after_t0 =
@@ -30,8 +64,6 @@ void trimTo(std::vector<ImuSample>& s, double t0, double t1) {
                                (first_at_or_after_t1 - s.begin()) + 3);
   s = std::vector<ImuSample>(s.begin() + lo, s.begin() + hi);
 }
-
-ImuReading corrected(const ImuReading& r, const ImuBias& b) { return {r.gyro - b.gyr, r.acc - b.acc}; }
 
 }  // namespace
 
@@ -71,34 +103,9 @@ void Preintegration::integrate() {
   delta_ = ImuDelta{};
   jac_.setZero();
   cov_.setZero();
-  extrapolated_ = 0.0;
   steps_ = 0;
-  const auto n = static_cast<std::ptrdiff_t>(samples_.size());
-  // k: index of the piece [s_k, s_k+1]; -1 before the first sample, n-1 after the last.
-  std::ptrdiff_t k =
-      std::upper_bound(samples_.begin(), samples_.end(), t0_,
-                       [](double t, const ImuSample& x) { return t < x.t; }) -
-      samples_.begin() - 1;
-  double ta = t0_;
-  ImuReading u0 = corrected(readingAt(samples_, k, ta), bias_);
-  while (ta < t1_) {
-    const double piece_end =
-        k + 1 < n ? samples_[k + 1].t : std::numeric_limits<double>::infinity();
-    const double tb = std::min(piece_end, t1_);
-    if (k < 0 || k >= n - 1) extrapolated_ += tb - ta;
-    const int m = std::max(1, static_cast<int>(std::ceil((tb - ta) / options_.max_step)));
-    const double h = (tb - ta) / m;
-    for (int i = 0; i < m; ++i) {
-      const double a = ta + i * h;
-      const double b = i + 1 == m ? tb : a + h;
-      const ImuReading um = corrected(readingAt(samples_, k, 0.5 * (a + b)), bias_);
-      const ImuReading u1 = corrected(readingAt(samples_, k, b), bias_);
-      step(u0, um, u1, b - a);
-      u0 = u1;
-    }
-    ta = tb;
-    ++k;
-  }
+  extrapolated_ = walkSteps(samples_, t0_, t1_, bias_, options_.max_step,
+                            [this](const ImuStep& s) { step(s.u0, s.um, s.u1, s.h); });
   computeSqrtInformation();
 }
 
@@ -106,46 +113,39 @@ void Preintegration::step(const ImuReading& u0, const ImuReading& um, const ImuR
                           double h) {
   const Vec3& w = um.gyro;
   const Vec3& a = um.acc;
-  const Mat3 R = delta_.q.toRotationMatrix();
   const Mat3 dR_half = so3::exp(Vec3(0.5 * h * w)).toRotationMatrix();
-  const Mat3 dR = so3::exp(Vec3(h * w)).toRotationMatrix();
-  const Mat3 R_mid = R * dR_half;
-  const Mat3 Ra = R_mid * so3::hat(a);
-  const Mat3 Jr_half = so3::rightJacobian(0.5 * h * w);
+  const Mat3 R_mid = delta_.q.toRotationMatrix() * dR_half;
+  const Mat3 Ra_Jr = R_mid * so3::hat(a) * so3::rightJacobian(0.5 * h * w);
+  StepTransition A;
+  A.h = h;
+  A.Phi = so3::exp(Vec3(h * w)).toRotationMatrix().transpose();
+  A.Fv = -h * R_mid * so3::hat(a) * dR_half.transpose();
+  A.Ga_v = -h * R_mid;
+  A.Gg_phi = -h * so3::rightJacobian(h * w);
+  A.Gg_v = (0.5 * h * h) * Ra_Jr;
+  A.Gg_p = (0.25 * h * h * h) * Ra_Jr;
 
-  // Transition of [dphi, dv, dp] (F) and its coupling to [dba, dbg] (G).
-  Mat9 F = Mat9::Identity();
-  F.block<3, 3>(0, 0) = dR.transpose();
-  F.block<3, 3>(3, 0) = -h * Ra * dR_half.transpose();
-  F.block<3, 3>(6, 0) = 0.5 * h * F.block<3, 3>(3, 0);
-  F.block<3, 3>(6, 3) = h * Mat3::Identity();
-  Mat96 G = Mat96::Zero();
-  G.block<3, 3>(0, 3) = -h * so3::rightJacobian(h * w);
-  G.block<3, 3>(3, 0) = -h * R_mid;
-  G.block<3, 3>(3, 3) = (0.5 * h * h) * Ra * Jr_half;
-  G.block<3, 3>(6, 0) = -0.5 * h * h * R_mid;
-  G.block<3, 3>(6, 3) = (0.25 * h * h * h) * Ra * Jr_half;
-
-  // Covariance [[P, C], [C^T, B]] -> A Sigma A^T + Q with A = [[F, G], [0, I]].
+  // Covariance [[P, C], [C^T, B]] -> A Sigma A^T + Q with A = [[F, G], [0, I]]:
+  //   P' = F P F^T + (F C) G^T + G (F C)^T + G (B + N) G^T,  C' = F C + G B,
+  // where N is the white measurement noise (it enters where the bias does).
   const Mat9 P = cov_.topLeftCorner<9, 9>();
   const Mat96 C = cov_.topRightCorner<9, 6>();
   const Mat6 B = cov_.bottomRightCorner<6, 6>();
-  const Mat96 FC = F * C;
-  const Mat96 GB = G * B;
-  Mat9 P_next = F * P * F.transpose() + FC * G.transpose() + G * FC.transpose() +
-                GB * G.transpose();
-  // White measurement noise enters where the bias does (noise = -bias perturbation).
-  const double var_a = noise_.acc * noise_.acc / h;
-  const double var_g = noise_.gyr * noise_.gyr / h;
-  P_next += var_a * G.leftCols<3>() * G.leftCols<3>().transpose() +
-            var_g * G.rightCols<3>() * G.rightCols<3>().transpose();
-  cov_.topLeftCorner<9, 9>() = P_next;
-  cov_.topRightCorner<9, 6>() = FC + GB;
+  Mat6 B_plus_N = B;
+  B_plus_N.diagonal().head<3>().array() += noise_.acc * noise_.acc / h;
+  B_plus_N.diagonal().tail<3>().array() += noise_.gyr * noise_.gyr / h;
+  const Mat96 FC = A.timesF<6>(C);
+  const Mat9 G_FCt = A.timesG<9>(FC.transpose());
+  const Mat96 G_BN = A.timesG<6>(B_plus_N);
+  Mat9 P_next = A.timesF<9>(A.timesF<9>(P).transpose()) + G_FCt + G_FCt.transpose() +
+                A.timesG<9>(G_BN.transpose());
+  cov_.topLeftCorner<9, 9>() = 0.5 * (P_next + P_next.transpose());
+  cov_.topRightCorner<9, 6>() = FC + A.timesG<6>(B);
   cov_.bottomLeftCorner<6, 9>() = cov_.topRightCorner<9, 6>().transpose();
   cov_.block<3, 3>(9, 9).diagonal().array() += noise_.acc_bias * noise_.acc_bias * h;
   cov_.block<3, 3>(12, 12).diagonal().array() += noise_.gyr_bias * noise_.gyr_bias * h;
 
-  jac_ = F * jac_ + G;
+  jac_ = A.timesF<6>(jac_) + A.timesG<6>(Mat6::Identity());
   delta_ = rk4Step(delta_, u0, um, u1, h);
   ++steps_;
 }

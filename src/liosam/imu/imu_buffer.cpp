@@ -1,0 +1,125 @@
+#include "liosam/imu/imu_buffer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "liosam/imu/imu_signal.hpp"
+
+namespace liosam::imu {
+namespace {
+
+/// Warns on the 1st, 10th, 100th, ... occurrence so a bad stream cannot flood the log.
+void warnCounted(std::size_t count, const char* what, double t) {
+  std::size_t p = 1;
+  while (p < count) p *= 10;
+  if (p == count) spdlog::warn("IMU sample at t={:.6f} rejected: {} ({} so far)", t, what, count);
+}
+
+auto firstAfter(const std::deque<ImuSample>& s, double t) {
+  return std::upper_bound(s.begin(), s.end(), t, [](double x, const ImuSample& a) { return x < a.t; });
+}
+
+}  // namespace
+
+ImuBuffer::ImuBuffer(const ImuConfig& config, double gap_factor)
+    : gap_threshold_(gap_factor / (config.rate > 0.0 ? config.rate : ImuConfig{}.rate)) {}
+
+bool ImuBuffer::push(const ImuSample& sample) {
+  if (!isFinite(sample)) {
+    warnCounted(++stats_.non_finite, "value or time not finite", sample.t);
+    return false;
+  }
+  if (!samples_.empty()) {
+    const double last = samples_.back().t;
+    if (sample.t == last) {
+      warnCounted(++stats_.duplicates, "duplicate time", sample.t);
+      return false;
+    }
+    if (sample.t < last) {
+      warnCounted(++stats_.out_of_order, "older than the newest sample", sample.t);
+      return false;
+    }
+    const double spacing = sample.t - last;
+    stats_.longest_gap = std::max(stats_.longest_gap, spacing);
+    if (spacing > gap_threshold_) {
+      ++stats_.gaps;
+      spdlog::warn("IMU gap of {:.4f} s before t={:.6f} ({} gaps so far)", spacing, sample.t,
+                   stats_.gaps);
+    }
+  }
+  samples_.push_back(sample);
+  ++stats_.accepted;
+  return true;
+}
+
+void ImuBuffer::pruneBefore(double t) {
+  const auto first_at_or_after =
+      std::lower_bound(samples_.begin(), samples_.end(), t,
+                       [](const ImuSample& a, double x) { return a.t < x; });
+  const std::ptrdiff_t drop = std::max<std::ptrdiff_t>(0, (first_at_or_after - samples_.begin()) - 3);
+  samples_.erase(samples_.begin(), samples_.begin() + drop);
+}
+
+double ImuBuffer::frontTime() const {
+  if (samples_.empty()) throw std::out_of_range("ImuBuffer::frontTime: buffer is empty");
+  return samples_.front().t;
+}
+
+double ImuBuffer::backTime() const {
+  if (samples_.empty()) throw std::out_of_range("ImuBuffer::backTime: buffer is empty");
+  return samples_.back().t;
+}
+
+std::vector<ImuSample> ImuBuffer::samplesCovering(double t0, double t1) const {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(samples_.size());
+  const std::ptrdiff_t lo = std::max<std::ptrdiff_t>(0, (firstAfter(samples_, t0) - samples_.begin()) - 3);
+  const auto first_at_or_after_t1 =
+      std::lower_bound(samples_.begin(), samples_.end(), t1,
+                       [](const ImuSample& a, double x) { return a.t < x; });
+  const std::ptrdiff_t hi = std::min(n, (first_at_or_after_t1 - samples_.begin()) + 3);
+  if (hi <= lo) return {};
+  return std::vector<ImuSample>(samples_.begin() + lo, samples_.begin() + hi);
+}
+
+ImuSample ImuBuffer::sampleAt(double t) const {
+  if (samples_.empty()) {
+    throw std::out_of_range(fmt::format("IMU sample at t={:.6f}: buffer is empty", t));
+  }
+  const auto it = firstAfter(samples_, t);
+  ImuSample out;
+  if (it == samples_.begin()) {
+    out = samples_.front();
+  } else if (it == samples_.end()) {
+    out = samples_.back();
+  } else {
+    return interpolateSample(*(it - 1), *it, t);
+  }
+  out.t = t;
+  return out;
+}
+
+std::vector<ImuSample> ImuBuffer::between(double t0, double t1) const {
+  std::vector<ImuSample> out;
+  if (samples_.empty() || t1 < t0) return out;
+  out.push_back(sampleAt(t0));
+  for (auto it = firstAfter(samples_, t0); it != samples_.end() && it->t < t1; ++it) {
+    out.push_back(*it);
+  }
+  if (t1 > t0) out.push_back(sampleAt(t1));
+  return out;
+}
+
+std::size_t ImuBuffer::gapsBetween(double t0, double t1) const {
+  std::size_t gaps = 0;
+  auto it = firstAfter(samples_, t0);
+  if (it != samples_.begin()) --it;
+  for (; it != samples_.end() && it + 1 != samples_.end() && it->t < t1; ++it) {
+    if ((it + 1)->t - it->t > gap_threshold_) ++gaps;
+  }
+  return gaps;
+}
+
+}  // namespace liosam::imu
