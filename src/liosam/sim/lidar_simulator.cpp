@@ -22,11 +22,22 @@ void castColumn(const World& world, const TrajectoryModel& trajectory, const Pos
                 const ScanOptions& options, int column, RaySlot* slots) {
   const double az = model.azimuth(column);
   const double ca = std::cos(az), sa = std::sin(az);
+  // Exact poses at the column's first and last firing; the rings in between (tens of
+  // microseconds apart) are interpolated, which is exact to first order in that interval.
+  const double dt_first = model.firingTime(0, column) - model.ring_time_offsets[0];
+  double span = 0.0;
+  for (double off : model.ring_time_offsets) span = std::max(span, off);
+  const Pose A = trajectory.pose(t_start + dt_first) * T_imu_lidar;
+  const Pose B = span > 0.0 ? trajectory.pose(t_start + dt_first + span) * T_imu_lidar : A;
+  const Quat qa(A.linear()), qb(B.linear());
   for (int ring = 0; ring < model.rings(); ++ring) {
     RaySlot& slot = slots[ring];
     slot.valid = false;
     const double dt = model.firingTime(ring, column);
-    const Pose T_world_lidar = trajectory.pose(t_start + dt) * T_imu_lidar;
+    const double f = span > 0.0 ? model.ring_time_offsets[ring] / span : 0.0;
+    Pose T_world_lidar = Pose::Identity();
+    T_world_lidar.linear() = qa.slerp(f, qb).toRotationMatrix();
+    T_world_lidar.translation() = (1.0 - f) * A.translation() + f * B.translation();
     const double el = model.elevations[ring];
     const Vec3 dir_lidar(std::cos(el) * ca, std::cos(el) * sa, std::sin(el));
     const Vec3 dir_world = T_world_lidar.linear() * dir_lidar;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "liosam/sim/random.hpp"
 
@@ -53,13 +54,13 @@ void Terrain::updateBounds() {
     amp += std::abs(w.amplitude);
     slope += std::abs(w.amplitude) * std::hypot(w.kx, w.ky);
   }
-  // Bilinear value noise with quintic fade: |d/dx| <= amp * 1.875 * 2 / cell per axis.
-  slope += std::sqrt(2.0) * params_.bump_amplitude * 3.75 / params_.bump_cell;
   for (const FlatZone& z : zones_) {
     const double span = std::max(std::abs(z.height - params_.base_height) + amp, 1e-9);
     slope += 1.875 / z.margin * span;
   }
-  slope_bound_ = slope;
+  smooth_slope_bound_ = slope;
+  // Bilinear value noise with quintic fade: |d/dx| <= amp * 1.875 * 2 / cell per axis.
+  slope_bound_ = slope + std::sqrt(2.0) * params_.bump_amplitude * 3.75 / params_.bump_cell;
   min_height_ = params_.base_height - amp;
   max_height_ = params_.base_height + amp;
   for (const FlatZone& z : zones_) {
@@ -114,14 +115,99 @@ Vec3 Terrain::normal(double x, double y) const {
   return Vec3(-dx, -dy, 1.0).normalized();
 }
 
+void Terrain::buildHeightBounds(double x0, double y0, double x1, double y1, double cell) {
+  bcell_ = cell;
+  bx0_ = x0;
+  by0_ = y0;
+  bnx_ = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)));
+  bny_ = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)));
+  bmax_.assign(static_cast<std::size_t>(bnx_) * bny_, 0.f);
+  // Samples every cell/8 plus the slope bound times the largest distance to a sample.
+  constexpr int kSamples = 9;
+  const double spacing = cell / (kSamples - 1);
+  const double slack = slope_bound_ * spacing * std::sqrt(0.5) + 1e-3;
+  for (int j = 0; j < bny_; ++j)
+    for (int i = 0; i < bnx_; ++i) {
+      double hi = -1e300;
+      for (int b = 0; b < kSamples; ++b)
+        for (int a = 0; a < kSamples; ++a)
+          hi = std::max(hi, height(x0 + i * cell + a * spacing, y0 + j * cell + b * spacing));
+      bmax_[static_cast<std::size_t>(j) * bnx_ + i] =
+          static_cast<float>(std::min(hi + slack, max_height_) + 1e-4);
+    }
+}
+
+double Terrain::cellMax(int i, int j) const {
+  if (i < 0 || j < 0 || i >= bnx_ || j >= bny_) return max_height_;
+  return bmax_[static_cast<std::size_t>(j) * bnx_ + i];
+}
+
+std::optional<double> Terrain::march(const Vec3& o, const Vec3& d, double t, double t1,
+                                     double descent) const {
+  auto gap = [&](double s) {
+    const Vec3 p = o + s * d;
+    return p.z() - height(p.x(), p.y());
+  };
+  // Far from the ground the gap is bounded below by the gap to the smooth height raised by
+  // the bump amplitude, which is cheaper and has a smaller slope: step with that there.
+  const double bump = std::abs(params_.bump_amplitude);
+  const double smooth_descent = smooth_slope_bound_ * std::hypot(d.x(), d.y()) - d.z();
+  const bool use_envelope = bump > 0.0 && smooth_descent > 0.0;
+  auto envelopeGap = [&](double s) {
+    const Vec3 p = o + s * d;
+    return p.z() - smoothHeight(p.x(), p.y()) - bump;
+  };
+  auto minStep = [](double s) { return 0.03 + 0.003 * s; };
+  double t_prev = t, g_prev = -1.0;  // last point known above ground (g_prev < 0: unknown)
+  bool coarse = use_envelope;
+  double g = 0.0;
+  while (true) {
+    if (coarse) {
+      const double ge = envelopeGap(t);
+      if (ge > 0.0) {
+        t_prev = t;
+        g_prev = -1.0;
+        if (t >= t1) return std::nullopt;
+        t = std::min(t + std::max(ge / smooth_descent, minStep(t)), t1);
+        continue;
+      }
+      coarse = false;
+    }
+    g = gap(t);
+    if (g <= 0.0) break;  // crossing in (t_prev, t]
+    if (t >= t1) return std::nullopt;
+    if (use_envelope && g > 3.0 * bump) coarse = true;
+    t_prev = t;
+    g_prev = g;
+    if (!coarse) t = std::min(t + std::max(g / descent, minStep(t)), t1);
+  }
+  if (t == t_prev) return t;  // on the ground at the start of the interval
+  if (g_prev < 0.0) g_prev = gap(t_prev);
+  // Illinois regula falsi on (t_prev, g_prev > 0), (t, g <= 0).
+  double lo = t_prev, hi = t, glo = g_prev, ghi = g;
+  int side = 0;
+  for (int it = 0; it < 40 && hi - lo > 1e-4; ++it) {
+    const double m = (lo * ghi - hi * glo) / (ghi - glo);
+    const double gm = gap(m);
+    if (gm > 0.0) {
+      lo = m;
+      glo = gm;
+      if (side == 1) ghi *= 0.5;
+      side = 1;
+    } else {
+      hi = m;
+      ghi = gm;
+      if (side == -1) glo *= 0.5;
+      side = -1;
+    }
+  }
+  return hi;
+}
+
 std::optional<double> Terrain::intersect(const Vec3& o, const Vec3& d, double t_max) const {
   const double dxy = std::hypot(d.x(), d.y());
   const double descent = slope_bound_ * dxy - d.z();  // fastest closing speed of the gap
   if (descent <= 0.0) return std::nullopt;
-  auto gap = [&](double t) {
-    const Vec3 p = o + t * d;
-    return p.z() - height(p.x(), p.y());
-  };
   double t = 0.0;
   // Skip the part of the ray above the highest ground.
   if (o.z() > max_height_) {
@@ -129,24 +215,35 @@ std::optional<double> Terrain::intersect(const Vec3& o, const Vec3& d, double t_
     t = (o.z() - max_height_) / -d.z();
   }
   // Stop where the ray leaves below the lowest ground (it must have crossed by then).
-  if (d.z() < 0.0) t_max = std::min(t_max, (o.z() - min_height_) / -d.z() + 1e-6);
-  double g = gap(t);
-  if (t == 0.0 && g < 0.0) return std::nullopt;
-  double t_prev = t;
-  while (g > 0.0) {
-    if (t >= t_max) return std::nullopt;
-    const double min_step = 0.02 + 0.002 * t;
-    t_prev = t;
-    t = std::min(t + std::max(g / descent, min_step), t_max);
-    g = gap(t);
+  if (d.z() < 0.0) t_max = std::min(t_max, (o.z() - min_height_) / -d.z() + 1e-3);
+  if (t >= t_max) return std::nullopt;
+  if (o.z() < height(o.x(), o.y()) && t == 0.0) return std::nullopt;
+  if (bmax_.empty()) return march(o, d, t, t_max, descent);
+  // Walk the bounds grid (2-D DDA); march only where the ray is not above the cell's bound.
+  const double fx = (o.x() + t * d.x() - bx0_) / bcell_, fy = (o.y() + t * d.y() - by0_) / bcell_;
+  int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
+  const int si = d.x() > 0.0 ? 1 : -1, sj = d.y() > 0.0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dti = std::abs(d.x()) > 1e-15 ? bcell_ / std::abs(d.x()) : inf;
+  const double dtj = std::abs(d.y()) > 1e-15 ? bcell_ / std::abs(d.y()) : inf;
+  double ti = std::abs(d.x()) > 1e-15 ? t + ((si > 0 ? i + 1 - fx : fx - i) * dti) : inf;
+  double tj = std::abs(d.y()) > 1e-15 ? t + ((sj > 0 ? j + 1 - fy : fy - j) * dtj) : inf;
+  while (t < t_max) {
+    const double t_exit = std::min({ti, tj, t_max});
+    const double z_low = o.z() + std::min(t * d.z(), t_exit * d.z());
+    if (z_low <= cellMax(i, j)) {
+      if (auto hit = march(o, d, t, t_exit, descent)) return hit;
+    }
+    t = t_exit;
+    if (ti < tj) {
+      i += si;
+      ti += dti;
+    } else {
+      j += sj;
+      tj += dtj;
+    }
   }
-  // The crossing lies in (t_prev, t]: bisect to 0.1 mm.
-  double lo = t_prev, hi = t;
-  while (hi - lo > 1e-4) {
-    const double mid = 0.5 * (lo + hi);
-    if (gap(mid) > 0.0) lo = mid; else hi = mid;
-  }
-  return 0.5 * (lo + hi);
+  return std::nullopt;
 }
 
 }  // namespace liosam::sim

@@ -45,6 +45,10 @@ class Terrain {
   /// or nullopt. An origin below the ground gives nullopt.
   std::optional<double> intersect(const Vec3& origin, const Vec3& dir, double t_max) const;
 
+  /// Precomputes upper bounds of the height over square cells covering the rectangle, so
+  /// rays skip the cells they pass above (a big saving for near-horizontal rays).
+  void buildHeightBounds(double x0, double y0, double x1, double y1, double cell = 8.0);
+
   /// Bound of |grad h|, used for safe marching steps.
   double slopeBound() const { return slope_bound_; }
   double minHeight() const { return min_height_; }
@@ -57,6 +61,11 @@ class Terrain {
   double naturalSmooth(double x, double y) const;
   double bumps(double x, double y) const;
   double flatten(double x, double y, double natural) const;
+  /// Upper bound of the height in the cell containing (x, y) (global bound outside).
+  double cellMax(int i, int j) const;
+  /// Marches [t0, t1] of the ray; returns the crossing or nullopt.
+  std::optional<double> march(const Vec3& o, const Vec3& d, double t0, double t1,
+                              double descent) const;
   void updateBounds();
 
   TerrainParams params_;
@@ -64,6 +73,11 @@ class Terrain {
   std::vector<Wave> waves_;
   std::vector<FlatZone> zones_;
   double slope_bound_ = 0.0;
+  double smooth_slope_bound_ = 0.0;  // of smoothHeight
+  // Height bounds grid (empty until buildHeightBounds).
+  double bx0_ = 0.0, by0_ = 0.0, bcell_ = 1.0;
+  int bnx_ = 0, bny_ = 0;
+  std::vector<float> bmax_;
   double min_height_ = 0.0;
   double max_height_ = 0.0;
 };

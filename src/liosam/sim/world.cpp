@@ -23,6 +23,12 @@ World::World(Terrain terrain, std::vector<Box> boxes, std::vector<Cylinder> cyli
   if (boxes_.size() + cylinders_.size() + crowns_.size() >= (1u << kTypeShift))
     throw std::invalid_argument("World: too many primitives");
   buildGrid();
+  // Height bounds over the objects' area plus a lidar's reach around it.
+  if (!refs_.empty()) {
+    constexpr double kReach = 130.0;
+    terrain_.buildHeightBounds(x0_ - kReach, y0_ - kReach, x0_ + nx_ * cell_ + kReach,
+                               y0_ + ny_ * cell_ + kReach);
+  }
 }
 
 void World::buildGrid() {
