@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <map>
-#include <set>
+#include <optional>
 
 #include <fmt/format.h>
 #include <rosbag/bag.h>
@@ -11,25 +11,16 @@
 #include <spdlog/spdlog.h>
 
 #include "liosam/io/bag_file.hpp"
-#include "liosam/io/pointcloud2_decoder.hpp"
+#include "liosam/io/bag_message.hpp"
 #include "liosam/io/reorder_buffer.hpp"
-#include "liosam/io/ros_conversions.hpp"
 
 namespace liosam::io {
 namespace {
 
-constexpr const char* kPointCloud2 = "sensor_msgs/PointCloud2";
-constexpr const char* kImu = "sensor_msgs/Imu";
-constexpr const char* kNavSatFix = "sensor_msgs/NavSatFix";
-constexpr const char* kOdometry = "nav_msgs/Odometry";
 constexpr std::size_t kWarningsPerTopic = 5;  // then counted silently
 
 std::string withoutSlash(const std::string& topic) {
   return !topic.empty() && topic.front() == '/' ? topic.substr(1) : topic;
-}
-
-bool supportedType(const std::string& type) {
-  return type == kPointCloud2 || type == kImu || type == kNavSatFix || type == kOdometry;
 }
 
 double seconds(const ros::Time& t) { return t.toSec(); }
@@ -66,52 +57,9 @@ struct BagReader::Impl {
     }
   }
 
-  void reject(TopicState& state, const std::string& what) {
-    if (!options.skip_bad_messages) throw BagError(what);
-    ++stats.skipped_bad;
-    warn(state, what + " - skipped");
-  }
-
-  std::optional<SensorData> convert(const rosbag::MessageInstance& m, TopicState& state);
   void readOne();
   SensorMessage deliver(SensorMessage message);
 };
-
-std::optional<SensorData> BagReader::Impl::convert(const rosbag::MessageInstance& m,
-                                                   TopicState& state) {
-  const std::string& type = m.getDataType();
-  const std::string at = where(m.getTopic(), seconds(m.getTime()));
-  if (type == kPointCloud2) {
-    const auto msg = m.instantiate<sensor_msgs::PointCloud2>();
-    if (!msg) throw BagError(at + ": cannot deserialize " + type);
-    try {
-      DecodedCloud cloud = decodeCloud(*msg, m.getTopic());
-      stats.cloud_points_in += cloud.stats.points_in;
-      stats.cloud_points_dropped += cloud.stats.dropped_nonfinite;
-      stats.cloud_invalid_ring += cloud.stats.invalid_ring;
-      return SensorData(std::move(cloud.scan));
-    } catch (const DecodeError& e) {
-      reject(state, "bag '" + path + "': " + e.what());
-      return std::nullopt;
-    }
-  }
-  std::optional<SensorData> data;
-  if (type == kImu) {
-    const auto msg = m.instantiate<sensor_msgs::Imu>();
-    if (!msg) throw BagError(at + ": cannot deserialize " + type);
-    if (auto s = toImuSample(*msg)) data = *s;
-  } else if (type == kNavSatFix) {
-    const auto msg = m.instantiate<sensor_msgs::NavSatFix>();
-    if (!msg) throw BagError(at + ": cannot deserialize " + type);
-    if (auto f = toGpsFix(*msg, options.unknown_gps_variance)) data = *f;
-  } else {
-    const auto msg = m.instantiate<nav_msgs::Odometry>();
-    if (!msg) throw BagError(at + ": cannot deserialize " + type);
-    if (auto f = toGpsFix(*msg, options.unknown_gps_variance)) data = *f;
-  }
-  if (!data) reject(state, at + ": " + type + " with non-finite values");
-  return data;
-}
 
 void BagReader::Impl::readOne() {
   const rosbag::MessageInstance& m = *it;
@@ -119,16 +67,25 @@ void BagReader::Impl::readOne() {
   const double record = seconds(m.getTime());
   current = record;
   TopicState& state = selected.at(topic);
-  std::optional<SensorData> data;
+  BagMessage decoded;
   try {
-    data = convert(m, state);
-  } catch (const BagError&) {
-    throw;
+    decoded = decodeBagMessage(m, options.unknown_gps_variance);
+  } catch (const BagError& e) {
+    throw BagError("bag '" + path + "', " + e.what());
   } catch (const std::exception& e) {  // rosbag / deserialization on a corrupt record
     throw BagError(where(topic, record) + ": bag is truncated or corrupt: " + e.what());
   }
-  if (!data) return;
-  SensorMessage message{state.requested_name, std::move(*data)};
+  stats.cloud_points_in += decoded.cloud.points_in;
+  stats.cloud_points_dropped += decoded.cloud.dropped_nonfinite;
+  stats.cloud_invalid_ring += decoded.cloud.invalid_ring;
+  if (!decoded.data) {
+    const std::string what = "bag '" + path + "': " + decoded.problem;
+    if (!options.skip_bad_messages) throw BagError(what);
+    ++stats.skipped_bad;
+    warn(state, what + " - skipped");
+    return;
+  }
+  SensorMessage message{state.requested_name, std::move(*decoded.data)};
   if (message.stamp() == 0.0) {
     ++stats.zero_stamps;
     std::visit([&](auto& d) {
@@ -227,10 +184,9 @@ void BagReader::selectTopics(const std::vector<std::string>& requested) {
     if (match == available.end()) {
       throw BagError("bag '" + impl_->path + "' has no topic '" + wanted + "'; it has: " + listing);
     }
-    if (!supportedType(match->type)) {
+    if (!isSupportedType(match->type)) {
       throw BagError("bag '" + impl_->path + "', topic '" + match->name + "' is " + match->type +
-                     "; supported: " + kPointCloud2 + ", " + kImu + ", " + kNavSatFix + ", " +
-                     kOdometry);
+                     "; supported: " + supportedTypes());
     }
     selected.emplace(match->name, TopicState{wanted, std::nullopt, 0});
   }
