@@ -24,3 +24,7 @@ liosam_test(frontend_test
     test_scene.cpp
     voxel_downsample_test.cpp
   DEPS liosam_frontend)
+
+liosam_benchmark(frontend_benchmark
+  SOURCES frontend_benchmark.cpp test_scene.cpp
+  DEPS liosam_frontend)

@@ -18,13 +18,16 @@ std::size_t segmentOf(const std::vector<double>& times, double t) {
   return static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(k, 0, times.size() - 2));
 }
 
-Quat slerpWithAngle(const Quat& q0, const Quat& q1, double angle, double inv_sin, double a) {
+/// slerp(q0, q1, a) for the segment's angle (extrapolates for a outside [0, 1]); one
+/// sin/cos pair: sin((1 - a) angle) = sin(angle) cos(a angle) - cos(angle) sin(a angle).
+Quat slerpWithAngle(const Quat& q0, const Quat& q1, double angle, double inv_sin, double cot,
+                    double a) {
   if (angle < kSmallAngle) {
     return Quat(q0.coeffs() + a * (q1.coeffs() - q0.coeffs())).normalized();
   }
-  const double w0 = std::sin((1.0 - a) * angle) * inv_sin;
-  const double w1 = std::sin(a * angle) * inv_sin;
-  return Quat(w0 * q0.coeffs() + w1 * q1.coeffs());
+  const double s = std::sin(a * angle);
+  const double c = std::cos(a * angle);
+  return Quat((c - cot * s) * q0.coeffs() + (s * inv_sin) * q1.coeffs());
 }
 
 /// Half the angle between unit quaternions on the same hemisphere (the slerp angle).
@@ -41,8 +44,9 @@ Pose poseAt(const std::vector<double>& t, const std::vector<Quat>& q,
   if (q[k].coeffs().dot(q1.coeffs()) < 0.0) q1.coeffs() = -q1.coeffs();
   const double angle = slerpAngle(q[k], q1);
   const double inv_sin = angle < kSmallAngle ? 0.0 : 1.0 / std::sin(angle);
+  const double cot = angle < kSmallAngle ? 0.0 : std::cos(angle) * inv_sin;
   Pose pose = Pose::Identity();
-  pose.linear() = slerpWithAngle(q[k], q1, angle, inv_sin, a).toRotationMatrix();
+  pose.linear() = slerpWithAngle(q[k], q1, angle, inv_sin, cot, a).toRotationMatrix();
   pose.translation() = p[k] + a * (p[k + 1] - p[k]);
   return pose;
 }
@@ -60,7 +64,9 @@ void setSamples(ScanMotion* motion, const std::vector<Pose>& poses) {
   for (std::size_t k = 0; k + 1 < motion->q.size(); ++k) {
     const double angle = slerpAngle(motion->q[k], motion->q[k + 1]);
     motion->angle.push_back(angle);
-    motion->inv_sin.push_back(angle < kSmallAngle ? 0.0 : 1.0 / std::sin(angle));
+    const double inv_sin = angle < kSmallAngle ? 0.0 : 1.0 / std::sin(angle);
+    motion->inv_sin.push_back(inv_sin);
+    motion->cot.push_back(angle < kSmallAngle ? 0.0 : std::cos(angle) * inv_sin);
   }
 }
 
@@ -160,7 +166,7 @@ Eigen::Vector3d toScanEnd(const ScanMotion& motion, double t, const Eigen::Vecto
   const std::size_t k = segmentOf(motion.t, t);
   const double a = (t - motion.t[k]) / (motion.t[k + 1] - motion.t[k]);
   const Quat q = slerpWithAngle(motion.q[k], motion.q[k + 1], motion.angle[k],
-                                motion.inv_sin[k], a);
+                                motion.inv_sin[k], motion.cot[k], a);
   const Vec3 p = motion.p[k] + a * (motion.p[k + 1] - motion.p[k]);
   return q * (motion.T_imu_lidar * p_lidar) + p;
 }

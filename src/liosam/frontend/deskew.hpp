@@ -35,6 +35,7 @@ struct ScanMotion {
   std::vector<Vec3> p;     // translation of T_lidarEnd_imu(t_k)
   std::vector<double> angle;    // slerp angle of segment k (q[k] -> q[k+1]), radians
   std::vector<double> inv_sin;  // 1 / sin(angle[k]), 0 for a (near) zero angle
+  std::vector<double> cot;      // cos(angle[k]) / sin(angle[k]), 0 for a (near) zero angle
   Pose T_imu_lidar = Pose::Identity();
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <numeric>
 
 #include "liosam/frontend/voxel_downsample.hpp"
 
@@ -32,6 +31,7 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
   };
 
   PointCloud plane_candidates;
+  plane_candidates.reserve(scan.points.size());
   std::vector<int> order;
   for (int r = 0; r < scan.rows; ++r) {
     const int ring_begin = scan.row_begin[r];
@@ -43,14 +43,16 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
       const int sp = begin + n * s / sectors.sectors;
       const int ep = begin + n * (s + 1) / sectors.sectors;
       if (sp >= ep) continue;
-      order.resize(ep - sp);
-      std::iota(order.begin(), order.end(), sp);
+      order.clear();  // edge candidates, sharpest first
+      for (int i = sp; i < ep; ++i) {
+        if (curvature[i] > config.edge_threshold && !picked[i]) order.push_back(i);
+      }
       std::sort(order.begin(), order.end(), [&](int a, int b) {
         return curvature[a] != curvature[b] ? curvature[a] > curvature[b] : a < b;
       });
       int edges = 0;
       for (int i : order) {
-        if (edges >= sectors.max_edges_per_sector || !(curvature[i] > config.edge_threshold)) break;
+        if (edges >= sectors.max_edges_per_sector) break;
         if (picked[i]) continue;
         ++edges;
         is_edge[i] = 1;

@@ -33,42 +33,22 @@ void checkConfig(const LidarConfig& lidar, double stamp) {
   }
 }
 
-bool finiteXyz(const LidarPoint& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
-/// Drops unusable points; returns whether the remaining points carry usable times.
-bool cleanPoints(const LidarScan& scan, double scan_period, std::vector<LidarPoint>* out,
-                 FrontEndStats* stats) {
-  const float max_time = static_cast<float>(2.0 * scan_period);
-  const auto time_ok = [&](const LidarPoint& p) {
-    return std::isfinite(p.time) && std::abs(p.time) <= max_time;
-  };
-  const bool has_time =
-      scan.has_time && std::any_of(scan.points.begin(), scan.points.end(), time_ok);
-  out->reserve(scan.points.size());
-  for (const LidarPoint& p : scan.points) {
-    if (!finiteXyz(p) || (has_time && !time_ok(p))) {
-      ++stats->invalid_points;
-      continue;
-    }
-    out->push_back(p);
-  }
-  return has_time;
-}
-
 std::vector<ProjectedPoint> pointsInRange(const std::vector<LidarPoint>& points,
                                           const LidarConfig& lidar, FrontEndStats* stats) {
   std::vector<ProjectedPoint> kept;
   kept.reserve(points.size());
   for (const LidarPoint& p : points) {
     const Eigen::Vector3f xyz(p.x, p.y, p.z);
+    if (!xyz.allFinite() || !usableTime(p.time, lidar.scan_period)) {
+      ++stats->invalid_points;
+      continue;
+    }
     const double range = xyz.cast<double>().norm();
     if (range < lidar.min_range || range > lidar.max_range) {
       ++stats->out_of_range;
       continue;
     }
-    kept.push_back({xyz, static_cast<float>(range), p.time, 0, p.intensity});
+    kept.push_back({xyz, static_cast<float>(range), p.time, 0});
   }
   return kept;
 }
@@ -101,20 +81,27 @@ FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
   FrontEndStats& stats = result.stats;
   stats.input_points = scan.points.size();
 
+  // Inference writes into a copy; complete clouds are used in place.
   auto start = Clock::now();
-  std::vector<LidarPoint> points;
-  const bool has_time = cleanPoints(scan, lidar.scan_period, &points, &stats);
-  stats.ring_free_features = lidar.type == LidarType::Livox;
-  if (!stats.ring_free_features && !scan.has_ring) {
+  const bool has_time =
+      scan.has_time && std::any_of(scan.points.begin(), scan.points.end(), [&](const LidarPoint& p) {
+        return usableTime(p.time, lidar.scan_period);
+      });
+  const bool livox = lidar.type == LidarType::Livox;
+  std::vector<LidarPoint> inferred;
+  if ((!livox && !scan.has_ring) || !has_time) inferred = scan.points;
+  const std::vector<LidarPoint>& points = inferred.empty() ? scan.points : inferred;
+  stats.ring_free_features = livox;
+  if (!livox && !scan.has_ring) {
     stats.rings_inferred = true;
-    stats.ring_free_features = inferRings(points, lidar).source == RingInference::Source::None;
+    stats.ring_free_features = inferRings(inferred, lidar).source == RingInference::Source::None;
   }
   if (!has_time) {
     stats.times_inferred = true;
     if (stats.ring_free_features) {
-      inferTimesFromOrder(points, lidar.scan_period);
+      inferTimesFromOrder(inferred, lidar.scan_period);
     } else {
-      stats.firing_order = inferTimesFromAzimuth(points, lidar).firing_order;
+      stats.firing_order = inferTimesFromAzimuth(inferred, lidar).firing_order;
     }
   }
   stats.inference_ms = msSince(start);

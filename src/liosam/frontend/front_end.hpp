@@ -1,14 +1,15 @@
 #pragma once
 // The lidar front end: one raw LidarScan -> de-skewed edge and planar features.
 //
-//   1. clean: points with non-finite coordinates, or a time field that is non-finite or
-//      farther than 2 scan periods from the stamp, are dropped and counted;
-//   2. infer `ring` / `time` when the cloud lacks them (ring_time_inference.hpp);
-//   3. project to the N_SCAN x Horizon_SCAN range image (projection.hpp) — spinning lidars;
-//      Livox clouds keep every point inside [min_range, max_range];
-//   4. de-skew every kept point into the lidar frame at the scan END (deskew.hpp), with
+//   1. infer `ring` / `time` when the cloud lacks them (ring_time_inference.hpp); a time
+//      field without a single usable value counts as missing;
+//   2. project to the N_SCAN x Horizon_SCAN range image (projection.hpp) — spinning lidars;
+//      Livox clouds keep every point inside [min_range, max_range]. Points with non-finite
+//      coordinates, a time that is non-finite or more than 2 scan periods from the stamp,
+//      or a ring outside [0, N_SCAN) are dropped and counted;
+//   3. de-skew every kept point into the lidar frame at the scan END (deskew.hpp), with
 //      the IMU-propagated trajectory, else the constant-velocity fallback, else not at all;
-//   5. features: LOAM smoothness on the rings (feature_extraction.hpp), or k-nearest-
+//   4. features: LOAM smoothness on the rings (feature_extraction.hpp), or k-nearest-
 //      neighbour shape for Livox clouds and for clouds without beam structure
 //      (neighbourhood_features.hpp).
 // Everything is deterministic: the same input gives bit-identical output.

@@ -2,14 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace liosam::frontend {
 
-int azimuthColumn(double x, double y, int horizon_scan) {
-  const double fraction = (std::atan2(y, x) + M_PI) / (2.0 * M_PI);
-  const int column = static_cast<int>(std::floor(fraction * horizon_scan));
-  return std::clamp(column, 0, horizon_scan - 1);
+int azimuthColumn(float x, float y, int horizon_scan) {
+  const double fraction = (static_cast<double>(std::atan2(y, x)) + M_PI) / (2.0 * M_PI);
+  const int column = static_cast<int>(std::lround(fraction * horizon_scan));
+  return column >= horizon_scan ? column - horizon_scan : std::max(column, 0);
+}
+
+bool usableTime(float time, double scan_period) {
+  return std::isfinite(time) && std::abs(static_cast<double>(time)) <= 2.0 * scan_period;
 }
 
 ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const LidarConfig& lidar,
@@ -20,16 +23,18 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
   scan.columns = lidar.horizon_scan;
   const std::size_t n_cells = static_cast<std::size_t>(scan.rows) * scan.columns;
   std::vector<int> cell_point(n_cells, -1);
-  std::vector<float> cell_range(n_cells, std::numeric_limits<float>::infinity());
+  const auto rangeOf = [&](const LidarPoint& p) {
+    return std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+  };
 
   for (std::size_t i = 0; i < points.size(); ++i) {
     const LidarPoint& p = points[i];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-        !std::isfinite(p.time) || p.ring < 0 || p.ring >= lidar.n_scan) {
+        !usableTime(p.time, lidar.scan_period) || p.ring < 0 || p.ring >= lidar.n_scan) {
       ++counts->invalid;
       continue;
     }
-    const double range = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+    const double range = rangeOf(p);
     if (range < lidar.min_range || range > lidar.max_range) {
       ++counts->out_of_range;
       continue;
@@ -42,12 +47,13 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
                              azimuthColumn(p.x, p.y, scan.columns);
     if (cell_point[cell] >= 0) {
       ++counts->cell_conflicts;
-      if (!(range < cell_range[cell])) continue;
+      if (!(range < rangeOf(points[cell_point[cell]]))) continue;
     }
     cell_point[cell] = static_cast<int>(i);
-    cell_range[cell] = static_cast<float>(range);
   }
 
+  scan.points.reserve(n_cells - static_cast<std::size_t>(
+                                     std::count(cell_point.begin(), cell_point.end(), -1)));
   scan.row_begin.reserve(scan.rows + 1);
   for (int r = 0; r < scan.rows; ++r) {
     scan.row_begin.push_back(static_cast<int>(scan.points.size()));
@@ -56,8 +62,8 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
       const int i = cell_point[cell];
       if (i < 0) continue;
       const LidarPoint& p = points[i];
-      scan.points.push_back({Eigen::Vector3f(p.x, p.y, p.z), cell_range[cell], p.time, c,
-                             p.intensity});
+      scan.points.push_back(
+          {Eigen::Vector3f(p.x, p.y, p.z), static_cast<float>(rangeOf(p)), p.time, c});
     }
   }
   scan.row_begin.push_back(static_cast<int>(scan.points.size()));

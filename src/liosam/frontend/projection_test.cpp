@@ -1,5 +1,6 @@
 #include "liosam/frontend/projection.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -17,12 +18,15 @@ LidarPoint point(float x, float y, float z, int ring, float time = 0.f) {
   return p;
 }
 
-TEST(AzimuthColumn, StartsBehindTheSensorAndGrowsCounterClockwise) {
+TEST(AzimuthColumn, CentredBehindTheSensorAndGrowsCounterClockwise) {
   EXPECT_EQ(azimuthColumn(1.0, 0.0, 1800), 900);   // ahead
   EXPECT_EQ(azimuthColumn(0.0, 1.0, 1800), 1350);  // left
   EXPECT_EQ(azimuthColumn(0.0, -1.0, 1800), 450);  // right
-  EXPECT_EQ(azimuthColumn(-1.0, -1e-9, 1800), 0);  // just right of behind
-  EXPECT_EQ(azimuthColumn(-1.0, 1e-9, 1800), 1799);
+  EXPECT_EQ(azimuthColumn(-1.0, -1e-9, 1800), 0);  // behind, either side
+  EXPECT_EQ(azimuthColumn(-1.0, 1e-9, 1800), 0);
+  const double half_column = M_PI / 1800;
+  EXPECT_EQ(azimuthColumn(std::cos(0.9 * half_column), std::sin(0.9 * half_column), 1800), 900);
+  EXPECT_EQ(azimuthColumn(std::cos(1.1 * half_column), std::sin(1.1 * half_column), 1800), 901);
 }
 
 TEST(ProjectToRangeImage, KeepsTheClosestPointPerCellSortedByColumn) {

@@ -11,7 +11,7 @@
 // azimuth are read from that order and each point's angle swept since the start is
 // accumulated along its ring. Otherwise (unsorted points) the standard spin is assumed:
 // clockwise seen from above (azimuth decreasing) starting at azimuth +pi (the -x axis,
-// behind the sensor, where column 0 of the range image starts).
+// behind the sensor, the centre of column 0 of the range image).
 // Livox-style clouds without times are taken to be in firing order, evenly spread over
 // one scan period.
 #include <vector>

@@ -1,50 +1,63 @@
 #include "liosam/frontend/voxel_downsample.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
-#include <tuple>
+#include <limits>
 
 namespace liosam::frontend {
 namespace {
 
-struct VoxelEntry {
-  std::array<std::int32_t, 3> key;
-  std::uint32_t index;
-  bool operator<(const VoxelEntry& o) const {
-    return std::tie(key, index) < std::tie(o.key, o.index);
-  }
-};
+constexpr int kKeyBits = 21;
+constexpr std::int64_t kKeyOffset = std::int64_t{1} << (kKeyBits - 1);
+constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 
-/// Finite points with their voxel keys (leaf > 0), sorted by key then index.
-std::vector<VoxelEntry> sortedEntries(const PointCloud& points, double leaf) {
-  constexpr double kMaxIndex = 1e9;
-  std::vector<VoxelEntry> entries;
-  entries.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) continue;
-    const Eigen::Vector3d scaled = points[i].cast<double>() / leaf;
-    if (scaled.cwiseAbs().maxCoeff() > kMaxIndex) continue;
-    entries.push_back({{static_cast<std::int32_t>(std::floor(scaled.x())),
-                        static_cast<std::int32_t>(std::floor(scaled.y())),
-                        static_cast<std::int32_t>(std::floor(scaled.z()))},
-                       static_cast<std::uint32_t>(i)});
+/// x, y, z voxel indices offset by 2^20, 21 bits each, x highest: ordering the keys orders
+/// the voxels by (x, y, z). kEmpty for a point outside the key range or non-finite.
+std::uint64_t voxelKey(const Eigen::Vector3f& p, double inv_leaf) {
+  std::uint64_t key = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double v = std::floor(static_cast<double>(p[axis]) * inv_leaf);
+    if (!(v >= -kKeyOffset && v < kKeyOffset)) return kEmpty;
+    key = (key << kKeyBits) | static_cast<std::uint64_t>(static_cast<std::int64_t>(v) + kKeyOffset);
   }
-  std::sort(entries.begin(), entries.end());
-  return entries;
+  return key;
 }
 
-/// Calls f(begin, end) for each run of equal keys.
-template <typename F>
-void forEachVoxel(const std::vector<VoxelEntry>& entries, F&& f) {
-  std::size_t begin = 0;
-  while (begin < entries.size()) {
-    std::size_t end = begin + 1;
-    while (end < entries.size() && entries[end].key == entries[begin].key) ++end;
-    f(begin, end);
-    begin = end;
+struct Voxel {
+  std::uint64_t key = kEmpty;
+  std::size_t first = 0;  // lowest input index in the voxel
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+};
+
+/// The occupied voxels sorted by key (found through an open-addressing hash table of
+/// indices into the voxel list, then sorted).
+std::vector<Voxel> occupiedVoxels(const PointCloud& points, double leaf) {
+  constexpr std::uint32_t kFree = std::numeric_limits<std::uint32_t>::max();
+  std::size_t capacity = 16;
+  while (capacity < points.size() + points.size() / 2) capacity *= 2;
+  std::vector<std::uint32_t> table(capacity, kFree);
+  std::vector<Voxel> voxels;
+  const double inv_leaf = 1.0 / leaf;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::uint64_t key = voxelKey(points[i], inv_leaf);
+    if (key == kEmpty) continue;
+    std::size_t slot = ((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
+    while (table[slot] != kFree && voxels[table[slot]].key != key) {
+      slot = (slot + 1) & (capacity - 1);
+    }
+    if (table[slot] == kFree) {
+      table[slot] = static_cast<std::uint32_t>(voxels.size());
+      voxels.push_back({key, i, Eigen::Vector3d::Zero(), 0});
+    }
+    Voxel& v = voxels[table[slot]];
+    v.sum += points[i].cast<double>();
+    ++v.count;
   }
+  std::sort(voxels.begin(), voxels.end(),
+            [](const Voxel& a, const Voxel& b) { return a.key < b.key; });
+  return voxels;
 }
 
 }  // namespace
@@ -56,12 +69,9 @@ PointCloud voxelDownsample(const PointCloud& points, double leaf) {
                  [](const Eigen::Vector3f& p) { return p.allFinite(); });
     return out;
   }
-  const std::vector<VoxelEntry> entries = sortedEntries(points, leaf);
-  forEachVoxel(entries, [&](std::size_t begin, std::size_t end) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (std::size_t k = begin; k < end; ++k) sum += points[entries[k].index].cast<double>();
-    out.push_back((sum / static_cast<double>(end - begin)).cast<float>());
-  });
+  const std::vector<Voxel> voxels = occupiedVoxels(points, leaf);
+  out.reserve(voxels.size());
+  for (const Voxel& v : voxels) out.push_back((v.sum / static_cast<double>(v.count)).cast<float>());
   return out;
 }
 
@@ -73,8 +83,9 @@ std::vector<std::size_t> voxelRepresentatives(const PointCloud& points, double l
     }
     return out;
   }
-  const std::vector<VoxelEntry> entries = sortedEntries(points, leaf);
-  forEachVoxel(entries, [&](std::size_t begin, std::size_t) { out.push_back(entries[begin].index); });
+  const std::vector<Voxel> voxels = occupiedVoxels(points, leaf);
+  out.reserve(voxels.size());
+  for (const Voxel& v : voxels) out.push_back(v.first);
   return out;
 }
 

@@ -2,8 +2,8 @@
 // Voxel-grid downsampling: every axis-aligned cube of edge `leaf` (grid anchored at the
 // origin of the cloud's frame) that holds points is represented once. Results come in the
 // order of the voxels' integer coordinates (x, then y, then z), so they do not depend on
-// the order of the input. Non-finite points, and points too far out for a 32-bit voxel
-// index, are dropped.
+// the order of the input (centroids up to rounding of the sums). Non-finite points, and points more than 2^20 leaves from the
+// origin on any axis (420 km at 0.4 m), are dropped.
 #include <cstddef>
 #include <vector>
 
