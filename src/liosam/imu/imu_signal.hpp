@@ -62,8 +62,12 @@ struct ImuStep {
   bool at_sample_or_end = false;
 };
 
+/// Most steps one sample interval (or held stretch) is split into.
+constexpr int kMaxSplit = 1000;
+
 /// Walks [t0, t1] over `samples` (strictly increasing, non-empty) in steps that end at every
-/// sample time inside the window and at t1; intervals longer than max_step are split evenly.
+/// sample time inside the window and at t1; intervals longer than max_step (> 0) are split
+/// evenly into at most kMaxSplit steps.
 /// Calls on_step(const ImuStep&) for each and returns the time not covered by samples
 /// (where the nearest sample was held).
 template <class OnStep>
@@ -86,7 +90,8 @@ double walkSteps(const std::vector<ImuSample>& samples, double t0, double t1,
         k + 1 < n ? samples[k + 1].t : std::numeric_limits<double>::infinity();
     const double tb = std::min(piece_end, t1);
     if (k < 0 || k >= n - 1) extrapolated += tb - ta;
-    const int m = std::max(1, static_cast<int>(std::ceil((tb - ta) / max_step)));
+    const int m = static_cast<int>(
+        std::clamp(std::ceil((tb - ta) / max_step), 1.0, static_cast<double>(kMaxSplit)));
     const double h = (tb - ta) / m;
     for (int i = 0; i < m; ++i) {
       const double a = ta + i * h;

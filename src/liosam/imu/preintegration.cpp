@@ -80,6 +80,10 @@ Preintegration::Preintegration(std::vector<ImuSample> samples, double t0, double
     throw std::invalid_argument(
         fmt::format("IMU preintegration: invalid interval [{:.6f}, {:.6f}]", t0, t1));
   }
+  if (!(options.max_step > 0.0)) {
+    throw std::invalid_argument(fmt::format(
+        "IMU preintegration [{:.6f}, {:.6f}]: max_step must be > 0", t0, t1));
+  }
   const std::size_t before = samples_.size();
   dropped_ = keepIncreasing(samples_);
   if (dropped_ > 0) {

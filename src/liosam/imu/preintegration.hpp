@@ -35,7 +35,7 @@ using Vec15 = Eigen::Matrix<double, 15, 1>;
 struct PreintegrationOptions {
   double repropagate_acc_bias = 0.1;   // m/s^2
   double repropagate_gyr_bias = 0.01;  // rad/s
-  /// Longer sample intervals (gaps) are split into steps of at most this length (s).
+  /// Longer sample intervals (gaps) are split into steps of at most this length (s, > 0).
   double max_step = 0.02;
 };
 
@@ -44,7 +44,7 @@ class Preintegration {
   /// `samples`: raw samples in time order around [t0, t1] (e.g.
   /// ImuBuffer::samplesCovering); a sample not later than the last kept one (duplicate or
   /// out of order) or with a non-finite value is dropped and counted (one warning). Throws std::invalid_argument
-  /// naming the times when t1 < t0 or no usable sample is left.
+  /// naming the times when t1 < t0, max_step <= 0 or no usable sample is left.
   Preintegration(std::vector<ImuSample> samples, double t0, double t1,
                  const ImuBias& linearization_bias, const ImuNoise& noise,
                  const PreintegrationOptions& options = {});

@@ -85,10 +85,26 @@ TEST(Preintegration, HoldsNearestSampleWhereSamplesEndAndCountsIt) {
   EXPECT_TRUE(pre.deltaV().allFinite());
 }
 
+TEST(Preintegration, SplitsLongGapsIntoShortSteps) {
+  const test::AnalyticMotion m;
+  std::vector<ImuSample> samples;
+  for (const ImuSample& s : m.samples(-0.02, 1.02, 200.0)) {
+    if (s.t < 0.3 - 1e-9 || s.t > 0.8 - 1e-9) samples.push_back(s);
+  }
+  const Preintegration pre(samples, 0.0, 1.0, {}, {});
+  EXPECT_EQ(pre.steps(), 200u - 100u + 25u);  // the 0.5 s gap in steps of 0.02 s
+  EXPECT_TRUE(pre.covariance().allFinite());
+  EXPECT_EQ(pre.extrapolatedTime(), 0.0);
+}
+
 TEST(Preintegration, RejectsUnusableInput) {
   const test::AnalyticMotion m;
   EXPECT_THROW(Preintegration({}, 0.0, 1.0, {}, {}), std::invalid_argument);
   EXPECT_THROW(Preintegration(m.samples(0.0, 1.0, 200.0), 1.0, 0.5, {}, {}),
+               std::invalid_argument);
+  PreintegrationOptions no_step;
+  no_step.max_step = 0.0;
+  EXPECT_THROW(Preintegration(m.samples(0.0, 1.0, 200.0), 0.0, 0.5, {}, {}, no_step),
                std::invalid_argument);
 }
 
