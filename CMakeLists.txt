@@ -12,7 +12,6 @@ option(LIOSAM_BUILD_TESTS "Build unit tests" ON)
 option(LIOSAM_BUILD_BENCHMARKS "Build Google Benchmark programs" ON)
 option(LIOSAM_BUILD_ROS "Build the ROS1 node when roscpp is found" ON)
 option(LIOSAM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-option(LIOSAM_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 if(LIOSAM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -1,0 +1,258 @@
+#include "liosam/odometry/lidar_inertial_odometry.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <spdlog/spdlog.h>
+
+#include "liosam/imu/imu_noise.hpp"
+#include "liosam/imu/initialization.hpp"
+#include "liosam/imu/propagation.hpp"
+#include "liosam/registration/voxel_downsample.hpp"
+
+namespace liosam::odometry {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// Time of the scan's last point (stamp + scan period when the cloud has no times).
+double scanEndTime(const LidarScan& scan, double scan_period) {
+  if (!scan.has_time) return scan.stamp + scan_period;
+  double last = 0.0;
+  for (const auto& p : scan.points)
+    if (std::isfinite(p.time) && p.time > last && p.time < 2.0 * scan_period) last = p.time;
+  return scan.stamp + last;
+}
+
+/// Registration information is that of independent residuals; the residuals of one scan are
+/// strongly correlated (same surfaces, same calibration), so it is scaled down to the
+/// accuracy scan-to-map matching really reaches.
+constexpr double kLidarInformationScale = 0.01;
+/// A solved state this far (m) from its own IMU prediction is a failure.
+constexpr double kMaxJump = 2.0;
+/// IMU history kept behind the newest state (s), and needed before the first scan.
+constexpr double kImuHistory = 2.0;
+constexpr double kImuBeforeFirstScan = 1.0;
+
+Matrix15d restartCovariance() {
+  Vector15d sigma;
+  sigma << Vec3::Constant(0.1), Vec3::Constant(0.05), Vec3::Constant(2.0), Vec3::Constant(0.1),
+      Vec3::Constant(0.01);
+  return sigma.cwiseAbs2().asDiagonal();
+}
+
+}  // namespace
+
+LidarInertialOdometry::LidarInertialOdometry(const Config& config)
+    : config_(config),
+      gravity_(imu::gravityVector(config.imu.gravity)),
+      imu_(config.imu),
+      window_(WindowParams{config.mapping.window_size, 10}, gravity_, config.extrinsic.T_imu_lidar),
+      local_map_(registration::localMapParamsFrom(config)),
+      matcher_(registration::matcherParamsFrom(config)) {
+  selector_.distance = config.mapping.keyframe_dist;
+  selector_.angle = config.mapping.keyframe_angle;
+}
+
+void LidarInertialOdometry::addImu(const ImuSample& sample) { imu_.push(sample); }
+
+void LidarInertialOdometry::addScan(const LidarScan& scan) { pending_.push_back(scan); }
+
+std::vector<ScanResult> LidarInertialOdometry::process(bool flush) {
+  std::vector<ScanResult> results;
+  while (!pending_.empty()) {
+    const double end = scanEndTime(pending_.front(), config_.lidar.scan_period);
+    if (!flush && (imu_.empty() || imu_.backTime() < end)) break;
+    const LidarScan scan = std::move(pending_.front());
+    pending_.pop_front();
+    if (auto r = processScan(scan)) results.push_back(std::move(*r));
+  }
+  return results;
+}
+
+std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& scan, double scan_end) {
+  if (imu_.empty() || imu_.frontTime() > scan.stamp - kImuBeforeFirstScan || imu_.backTime() < scan_end) {
+    ++counters_.waiting_for_imu;
+    return std::nullopt;
+  }
+  const imu::InitialState init = imu::initializeState(imu_, scan.stamp, config_.imu, config_.extrinsic);
+  const imu::NavState& x0 = init.state;
+  const Trajectory poses = imu::posesBetween(x0, imu_, scan.stamp, scan_end, gravity_);
+  const frontend::FrontEndResult fe =
+      frontend::processScan(scan, poses, config_.extrinsic.T_imu_lidar, config_, std::nullopt);
+  const imu::NavState x_end = imu::propagate(x0, imu_, std::max(fe.scan_end_time, x0.t), gravity_);
+  Matrix15d covariance = Matrix15d::Zero();
+  covariance.topLeftCorner<6, 6>() = init.pose_covariance;
+  covariance.bottomRightCorner<9, 9>() = init.speed_bias_covariance;
+  window_.reset(x_end, covariance);
+
+  ScanResult result;
+  result.stamp = scan.stamp;
+  result.T_world_imu_at_stamp = x0.pose();
+  result.state = x_end;
+  result.status = ScanStatus::Initialized;
+  result.frontend = fe.stats;
+  selector_.accept(x_end.pose() * config_.extrinsic.T_imu_lidar);
+  addKeyframe(result, fe.features, Matrix6d::Zero());
+  last_lidar_pose_ = StampedPose{x_end.t, x_end.pose()};
+  spdlog::info("initialized at t={:.3f} from {} IMU samples ({} start{})", scan.stamp,
+               init.samples_used, init.static_start ? "static" : "moving",
+               init.used_orientation ? ", 9-axis orientation" : "");
+  return result;
+}
+
+std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& scan) {
+  const auto start = Clock::now();
+  const double scan_end = scanEndTime(scan, config_.lidar.scan_period);
+  if (!initialized()) {
+    auto result = initialize(scan, scan_end);
+    if (result) {
+      ++counters_.scans;
+      result->timings.total_ms = msSince(start);
+    }
+    return result;
+  }
+  ScanResult result;
+  result.stamp = scan.stamp;
+  const imu::NavState prev = window_.newest();
+  const Pose& T_il = config_.extrinsic.T_imu_lidar;
+
+  // 1. IMU prediction over the scan and de-skew into the scan-end frame.
+  auto t0 = Clock::now();
+  const double deskew_from = std::max(scan.stamp, prev.t);
+  const Trajectory poses = imu::posesBetween(prev, imu_, deskew_from, std::max(scan_end, deskew_from), gravity_);
+  std::optional<frontend::ConstantVelocity> fallback;
+  if (previous_lidar_pose_ && last_lidar_pose_)
+    fallback = frontend::constantVelocityFromPoses(*previous_lidar_pose_, *last_lidar_pose_);
+  const frontend::FrontEndResult fe = frontend::processScan(scan, poses, T_il, config_, fallback);
+  if (fe.stats.deskew == frontend::DeskewSource::ConstantVelocity) ++counters_.constant_velocity_deskew;
+  result.frontend = fe.stats;
+  result.timings.frontend_ms = msSince(t0);
+
+  const double t_end = std::max(fe.scan_end_time, prev.t + 1e-3);
+  auto preintegration = std::make_shared<imu::Preintegration>(
+      imu_.samplesCovering(prev.t, t_end), prev.t, t_end, prev.bias, imu::noiseFromConfig(config_.imu));
+  const imu::NavState predicted = preintegration->predict(prev, gravity_);
+
+  // 2. Scan-to-map registration from the IMU prediction.
+  t0 = Clock::now();
+  result.registration = registration::registerScan(local_map_, fe.features.edges, fe.features.planes,
+                                                   predicted.pose() * T_il, matcher_);
+  result.timings.registration_ms = msSince(t0);
+  const auto& reg = result.registration;
+  const int matched = reg.edge_correspondences + reg.plane_correspondences;
+  std::optional<LidarMeasurement> lidar;
+  if (matched >= matcher_.min_correspondences && reg.iterations > 0 &&
+      static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid &&
+      static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid) {
+    lidar = LidarMeasurement{reg.T_world_lidar, kLidarInformationScale * reg.information};
+    result.degenerate = reg.degeneracy.degenerate();
+    if (result.degenerate) {
+      ++counters_.degenerate;
+      spdlog::debug("t={:.3f}: degenerate scan ({} weak directions), the IMU carries them",
+                    scan.stamp, reg.degeneracy.count);
+    }
+  } else {
+    ++counters_.imu_only;
+    result.status = ScanStatus::ImuOnly;
+    spdlog::warn("t={:.3f}: scan not registered ({} correspondences, {} edges, {} planes); IMU prediction used",
+                 scan.stamp, matched, fe.features.edges.size(), fe.features.planes.size());
+  }
+
+  // 3. The tightly-coupled window.
+  t0 = Clock::now();
+  window_.add(predicted, preintegration, lidar);
+  const SolveReport solve = window_.solve();
+  imu::NavState state = window_.newest();
+  const bool finite = state.p.allFinite() && state.v.allFinite() && state.q.coeffs().allFinite() &&
+                      state.bias.acc.allFinite() && state.bias.gyr.allFinite();
+  if (!solve.usable || !finite || (state.p - predicted.p).norm() > kMaxJump) {
+    spdlog::warn("t={:.3f}: estimator failure ({}); re-initialized from the registration", scan.stamp,
+                 !finite ? "non-finite state" : !solve.usable ? "solver failed" : "implausible jump");
+    state = predicted;
+    if (lidar) {
+      const Pose T_wi = reg.T_world_lidar * T_il.inverse();
+      state.q = Quat(T_wi.linear());
+      state.p = T_wi.translation();
+    }
+    if (!state.p.allFinite() || !state.v.allFinite()) state = prev;
+    restart(state, lidar);
+    result.status = ScanStatus::Reinitialized;
+  }
+  result.state = state;
+  result.timings.window_ms = msSince(t0);
+
+  // The pose at the header stamp: the IMU motion from the stamp to the scan end, applied
+  // backwards from the solved state.
+  const Pose T_stamp_pred = poses.empty() ? predicted.pose() : poses.front().pose;
+  result.T_world_imu_at_stamp = state.pose() * (predicted.pose().inverse() * T_stamp_pred);
+
+  // 4. Keyframe and local map.
+  t0 = Clock::now();
+  const Pose T_wl = state.pose() * T_il;
+  previous_lidar_pose_ = last_lidar_pose_;
+  last_lidar_pose_ = StampedPose{state.t, state.pose()};
+  if (lidar && selector_.isKeyframe(T_wl)) {
+    selector_.accept(T_wl);
+    addKeyframe(result, fe.features, lidar->information);
+  }
+  result.timings.map_ms = msSince(t0);
+  imu_.pruneBefore(state.t - kImuHistory);
+  ++counters_.scans;
+  result.timings.total_ms = msSince(start);
+  return result;
+}
+
+void LidarInertialOdometry::restart(const imu::NavState& state,
+                                    const std::optional<LidarMeasurement>& lidar) {
+  ++counters_.reinitializations;
+  window_.reset(state, restartCovariance(), lidar);
+}
+
+void LidarInertialOdometry::addKeyframe(ScanResult& result, const frontend::Features& features,
+                                        const Matrix6d& information) {
+  Keyframe kf;
+  kf.id = static_cast<int>(keyframes_.size());
+  kf.t = result.state.t;
+  kf.T_world_imu = result.state.pose();
+  kf.T_world_lidar = kf.T_world_imu * config_.extrinsic.T_imu_lidar;
+  kf.edges = features.edges;
+  kf.planes = features.planes;
+  kf.cloud = registration::voxelDownsample(features.cloud, config_.output.map_leaf);
+  kf.information = information;
+  local_map_.addKeyframe(kf.id, registration::transformCloud(kf.edges, kf.T_world_lidar),
+                         registration::transformCloud(kf.planes, kf.T_world_lidar));
+  result.keyframe_id = kf.id;
+  keyframes_.push_back(std::move(kf));
+  ++counters_.keyframes;
+}
+
+void LidarInertialOdometry::correctKeyframes(const std::vector<Pose>& T_world_imu) {
+  if (T_world_imu.size() != keyframes_.size() || keyframes_.empty()) return;
+  const Pose correction = T_world_imu.back() * keyframes_.back().T_world_imu.inverse();
+  std::vector<registration::KeyframeFeatures> recent;
+  const std::size_t n = static_cast<std::size_t>(config_.mapping.sub_keyframes);
+  for (std::size_t i = 0; i < keyframes_.size(); ++i) {
+    Keyframe& kf = keyframes_[i];
+    kf.T_world_imu = T_world_imu[i];
+    kf.T_world_lidar = kf.T_world_imu * config_.extrinsic.T_imu_lidar;
+    if (keyframes_.size() - i <= n)
+      recent.push_back({kf.id, registration::transformCloud(kf.edges, kf.T_world_lidar),
+                        registration::transformCloud(kf.planes, kf.T_world_lidar)});
+  }
+  local_map_.rebuild(recent);
+  selector_.accept(keyframes_.back().T_world_lidar);
+  imu::NavState s = window_.newest();
+  const Pose moved = correction * s.pose();
+  s.q = Quat(moved.linear());
+  s.p = moved.translation();
+  s.v = correction.linear() * s.v;
+  window_.reset(s, restartCovariance());
+  last_lidar_pose_.reset();
+  previous_lidar_pose_.reset();
+}
+
+}  // namespace liosam::odometry

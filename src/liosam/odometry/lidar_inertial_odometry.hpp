@@ -1,0 +1,101 @@
+#pragma once
+// LIO-odom: the paper's lidar-inertial odometry for one stream of IMU samples and scans.
+// Per scan: IMU prediction from the newest estimated state -> de-skew and features
+// (frontend) -> scan-to-map registration against the local map of the n most recent
+// keyframes (registration) -> the tightly-coupled sliding window with IMU and lidar factors
+// (sliding_window.hpp) -> keyframe selection and local-map update.
+//
+// Scans wait until the IMU covers their last point, so the result does not depend on how
+// the stream is chunked: offline runs are deterministic.
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "liosam/core/config.hpp"
+#include "liosam/frontend/front_end.hpp"
+#include "liosam/imu/imu_buffer.hpp"
+#include "liosam/imu/nav_state.hpp"
+#include "liosam/odometry/keyframe_selector.hpp"
+#include "liosam/odometry/sliding_window.hpp"
+#include "liosam/registration/local_map.hpp"
+#include "liosam/registration/scan_matcher.hpp"
+
+namespace liosam::odometry {
+
+/// A keyframe: its optimized pose and its clouds in its own (scan-end lidar) frame.
+struct Keyframe {
+  int id = 0;
+  double t = 0.0;
+  Pose T_world_imu = Pose::Identity();
+  Pose T_world_lidar = Pose::Identity();
+  frontend::PointCloud edges, planes, cloud;
+  /// Registration information of the scan (tangent [dp world, dtheta lidar]).
+  Matrix6d information = Matrix6d::Zero();
+};
+
+enum class ScanStatus { Initialized, Tracked, ImuOnly, Reinitialized };
+
+struct ScanTimings {
+  double frontend_ms = 0.0, registration_ms = 0.0, window_ms = 0.0, map_ms = 0.0, total_ms = 0.0;
+};
+
+struct ScanResult {
+  double stamp = 0.0;                 // the scan's header stamp
+  Pose T_world_imu_at_stamp = Pose::Identity();
+  imu::NavState state;                // optimized, at the scan-end time
+  ScanStatus status = ScanStatus::Tracked;
+  bool degenerate = false;
+  std::optional<int> keyframe_id;     // set when the scan became a keyframe
+  registration::RegistrationResult registration;
+  frontend::FrontEndStats frontend;
+  ScanTimings timings;
+};
+
+struct OdometryCounters {
+  std::size_t scans = 0, keyframes = 0, degenerate = 0, imu_only = 0, reinitializations = 0;
+  std::size_t waiting_for_imu = 0;  // scans dropped before the IMU could initialize
+  std::size_t constant_velocity_deskew = 0;
+};
+
+class LidarInertialOdometry {
+ public:
+  explicit LidarInertialOdometry(const Config& config);
+
+  void addImu(const ImuSample& sample);
+  void addScan(const LidarScan& scan);
+  /// Processes the queued scans that the IMU now covers (all of them when `flush`).
+  std::vector<ScanResult> process(bool flush = false);
+
+  const std::vector<Keyframe>& keyframes() const { return keyframes_; }
+  const OdometryCounters& counters() const { return counters_; }
+  const imu::ImuBuffer& imu() const { return imu_; }
+  bool initialized() const { return !window_.empty(); }
+  /// Replaces the keyframe poses (e.g. after a loop closure), rebuilds the local map and
+  /// moves the estimator's state by the correction of the newest keyframe.
+  void correctKeyframes(const std::vector<Pose>& T_world_imu);
+
+ private:
+  std::optional<ScanResult> processScan(const LidarScan& scan);
+  std::optional<ScanResult> initialize(const LidarScan& scan, double scan_end);
+  /// Restarts the window at `state` with a wide prior after a failure or a correction.
+  void restart(const imu::NavState& state, const std::optional<LidarMeasurement>& lidar);
+  void addKeyframe(ScanResult& result, const frontend::Features& features,
+                   const Matrix6d& information);
+
+  Config config_;
+  Vec3 gravity_;
+  imu::ImuBuffer imu_;
+  SlidingWindow window_;
+  registration::LocalMap local_map_;
+  registration::MatcherParams matcher_;
+  KeyframeSelector selector_;
+  std::deque<LidarScan> pending_;
+  std::vector<Keyframe> keyframes_;
+  std::optional<StampedPose> previous_lidar_pose_;  // for the constant-velocity fallback
+  std::optional<StampedPose> last_lidar_pose_;
+  OdometryCounters counters_;
+};
+
+}  // namespace liosam::odometry
