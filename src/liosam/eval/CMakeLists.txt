@@ -1,0 +1,7 @@
+liosam_module(eval
+  SOURCES association.cpp alignment.cpp evaluate.cpp report.cpp svg_plot.cpp
+  DEPS liosam_core liosam_output Eigen3::Eigen fmt::fmt)
+
+liosam_test(eval_test
+  SOURCES evaluate_test.cpp report_test.cpp
+  DEPS liosam_eval)
