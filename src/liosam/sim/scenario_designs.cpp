@@ -156,7 +156,9 @@ Design park() {
   }
   double perimeter = 0.0;
   for (int i = 0; i < n; ++i) perimeter += (v[(i + 1) % n] - v[i]).norm();
-  for (Vec2& p : v) p = p * (2900.0 / perimeter) - v[0] * (2900.0 / perimeter);
+  const double k = 2900.0 / perimeter;
+  const Vec2 first = v[0];
+  for (Vec2& p : v) p = k * (p - first);  // first vertex at the origin
   d.path = Path::polyline(v, 4.0, {1.2}, true);
   d.speed_accel = 0.5;
   d.lateral_accel = 0.8;
