@@ -12,6 +12,18 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kWaves = 5;
 
+// sin(x) to ~1e-9 absolute, about three times cheaper than std::sin: reduction to [-pi, pi],
+// folding to [-pi/2, pi/2] and the Taylor series to x^13. The terrain is defined with it.
+double fastSin(double x) {
+  constexpr double kPi = 3.141592653589793, kHalfPi = 1.5707963267948966;
+  double r = x - kTwoPi * std::nearbyint(x * (1.0 / kTwoPi));
+  if (r > kHalfPi) r = kPi - r;
+  if (r < -kHalfPi) r = -kPi - r;
+  const double r2 = r * r;
+  return r * (1.0 + r2 * (-1.0 / 6 + r2 * (1.0 / 120 + r2 * (-1.0 / 5040 + r2 * (1.0 / 362880 +
+         r2 * (-1.0 / 39916800 + r2 * (1.0 / 6227020800.0)))))));
+}
+
 double fade(double u) { return u * u * u * (u * (u * 6.0 - 15.0) + 10.0); }
 
 // Lattice value in [-1, 1] at integer cell (i, j).
@@ -76,7 +88,7 @@ void Terrain::addFlatZone(const FlatZone& zone) {
 
 double Terrain::naturalSmooth(double x, double y) const {
   double h = params_.base_height;
-  for (const Wave& w : waves_) h += w.amplitude * std::sin(w.kx * x + w.ky * y + w.phase);
+  for (const Wave& w : waves_) h += w.amplitude * fastSin(w.kx * x + w.ky * y + w.phase);
   return h;
 }
 
