@@ -1,0 +1,24 @@
+// liosam: lidar-inertial odometry and mapping over ROS1 bags. One program, sub-commands:
+//   run       a bag -> trajectory, maps, summary
+//   simulate  write a realistic simulated bag with ground truth
+//   eval      score a trajectory against ground truth
+//   demo      simulate a short scenario, run it, evaluate it
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"liosam: tightly-coupled lidar-inertial odometry via smoothing and mapping"};
+  app.require_subcommand(1);
+  liosam::apps::addRunCommand(app);
+  liosam::apps::addSimulateCommand(app);
+  liosam::apps::addEvalCommand(app);
+  liosam::apps::addDemoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return liosam::apps::exitCode();
+}

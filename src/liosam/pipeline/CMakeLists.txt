@@ -1,0 +1,3 @@
+liosam_module(pipeline
+  SOURCES offline_run.cpp run_outputs.cpp run_summary.cpp
+  DEPS liosam_io liosam_output liosam_odometry nlohmann_json::nlohmann_json spdlog::spdlog)

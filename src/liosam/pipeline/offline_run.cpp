@@ -1,0 +1,77 @@
+#include "liosam/pipeline/offline_run.hpp"
+
+#include <chrono>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "liosam/io/bag_reader.hpp"
+#include "liosam/odometry/lidar_inertial_odometry.hpp"
+#include "liosam/output/progress_bar.hpp"
+#include "liosam/output/resource_usage.hpp"
+#include "liosam/pipeline/run_outputs.hpp"
+#include "liosam/pipeline/run_summary.hpp"
+
+namespace liosam::pipeline {
+
+nlohmann::json runBag(const Config& config, const RunOptions& options,
+                      const std::atomic<bool>* interrupt) {
+  io::BagReader reader(options.bag);
+  std::vector<std::string> topics = {config.topics.point_cloud, config.topics.imu};
+  reader.selectTopics(topics);
+  RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
+  odometry::LidarInertialOdometry lio(config);
+  RunStatistics stats;
+
+  const double bag_start = reader.startTime();
+  double bag_span = reader.endTime() - bag_start;
+  if (options.max_duration > 0.0) bag_span = std::min(bag_span, options.max_duration);
+  ProgressBar progress("liosam run", bag_span, options.quiet);
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  auto consume = [&](const std::vector<odometry::ScanResult>& results) {
+    for (const auto& r : results) {
+      outputs.writeScan(r);
+      stats.add(r);
+    }
+  };
+  bool interrupted = false;
+  double stream_time = 0.0;
+  while (auto message = reader.next()) {
+    if (interrupt != nullptr && interrupt->load()) {
+      interrupted = true;
+      break;
+    }
+    stream_time = message->stamp() - bag_start;
+    if (options.max_duration > 0.0 && stream_time > options.max_duration) break;
+    if (auto* imu = std::get_if<ImuSample>(&message->data)) {
+      lio.addImu(*imu);
+    } else if (auto* scan = std::get_if<LidarScan>(&message->data)) {
+      lio.addScan(*scan);
+    }
+    consume(lio.process());
+    progress.update(stream_time, fmt::format("{} scans, {} keyframes", stats.scans(),
+                                             lio.counters().keyframes));
+  }
+  if (!interrupted) consume(lio.process(/*flush=*/true));
+  progress.finish(fmt::format("{} scans, {} keyframes", stats.scans(), lio.counters().keyframes));
+  outputs.writeMaps(lio.keyframes(), config.output.map_leaf);
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  nlohmann::json summary = stats.toJson();
+  summary["bag"] = options.bag;
+  summary["config"] = config.source;
+  summary["interrupted"] = interrupted;
+  summary["stream_seconds"] = stream_time;
+  summary["wall_seconds"] = wall;
+  summary["real_time_factor"] = wall > 0.0 ? stream_time / wall : 0.0;
+  summary["peak_rss_mib"] = peakRssMiB();
+  summary["cpu_seconds"] = cpuSeconds();
+  summary["odometry"] = countersToJson(lio.counters());
+  summary["input"] = readStatsToJson(reader.stats());
+  summary["imu"] = imuStatsToJson(lio.imu());
+  outputs.writeSummary(summary);
+  return summary;
+}
+
+}  // namespace liosam::pipeline

@@ -1,0 +1,81 @@
+#include "liosam/pipeline/run_summary.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace liosam::pipeline {
+
+nlohmann::json percentiles(std::vector<double> values) {
+  if (values.empty()) return {{"median", 0.0}, {"p99", 0.0}, {"max", 0.0}, {"mean", 0.0}};
+  std::sort(values.begin(), values.end());
+  auto at = [&](double q) {
+    return values[std::min(values.size() - 1, static_cast<std::size_t>(q * (values.size() - 1) + 0.5))];
+  };
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  return {{"median", at(0.5)}, {"p99", at(0.99)}, {"max", values.back()},
+          {"mean", sum / static_cast<double>(values.size())}};
+}
+
+void RunStatistics::add(const odometry::ScanResult& r) {
+  frontend_ms_.push_back(r.timings.frontend_ms);
+  registration_ms_.push_back(r.timings.registration_ms);
+  window_ms_.push_back(r.timings.window_ms);
+  map_ms_.push_back(r.timings.map_ms);
+  total_ms_.push_back(r.timings.total_ms);
+  if (r.degenerate) ++degenerate_;
+}
+
+nlohmann::json RunStatistics::toJson() const {
+  return {{"scans", scans()},
+          {"degenerate_scans", degenerate_},
+          {"ms_per_scan",
+           {{"frontend", percentiles(frontend_ms_)},
+            {"registration", percentiles(registration_ms_)},
+            {"estimator", percentiles(window_ms_)},
+            {"map_update", percentiles(map_ms_)},
+            {"total", percentiles(total_ms_)}}}};
+}
+
+nlohmann::json countersToJson(const odometry::OdometryCounters& c) {
+  return {{"scans", c.scans},
+          {"keyframes", c.keyframes},
+          {"degenerate", c.degenerate},
+          {"imu_only", c.imu_only},
+          {"reinitializations", c.reinitializations},
+          {"waiting_for_imu", c.waiting_for_imu},
+          {"constant_velocity_deskew", c.constant_velocity_deskew}};
+}
+
+nlohmann::json readStatsToJson(const io::ReadStats& s) {
+  return {{"imu_messages", s.imu},
+          {"cloud_messages", s.clouds},
+          {"gps_messages", s.gps},
+          {"skipped_bad_messages", s.skipped_bad},
+          {"backwards_stamps", s.backwards_stamps},
+          {"zero_stamps", s.zero_stamps},
+          {"late_messages", s.late},
+          {"cloud_points_in", s.cloud_points_in},
+          {"cloud_points_dropped", s.cloud_points_dropped}};
+}
+
+nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer) {
+  const auto& s = buffer.stats();
+  return {{"accepted", s.accepted},         {"duplicates", s.duplicates},
+          {"out_of_order", s.out_of_order}, {"non_finite", s.non_finite},
+          {"gaps", s.gaps},                 {"longest_gap_s", s.longest_gap}};
+}
+
+std::string formatSummary(const nlohmann::json& s) {
+  const auto& total = s["ms_per_scan"]["total"];
+  return fmt::format(
+      "{} scans, {} keyframes in {:.1f} s: {:.1f}x real time, {:.2f} ms/scan median "
+      "(p99 {:.2f}), peak memory {:.0f} MiB{}",
+      s["scans"].get<std::size_t>(), s["odometry"]["keyframes"].get<std::size_t>(),
+      s["wall_seconds"].get<double>(), s["real_time_factor"].get<double>(),
+      total["median"].get<double>(), total["p99"].get<double>(), s["peak_rss_mib"].get<double>(),
+      s["interrupted"].get<bool>() ? " (interrupted: outputs cover the part processed)" : "");
+}
+
+}  // namespace liosam::pipeline

@@ -1,0 +1,35 @@
+#pragma once
+// The run summary: per-stage timings (median, p99, max per scan), counts of what happened,
+// as JSON for summary.json and the terminal.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "liosam/imu/imu_buffer.hpp"
+#include "liosam/io/bag_reader.hpp"
+#include "liosam/odometry/lidar_inertial_odometry.hpp"
+
+namespace liosam::pipeline {
+
+/// Median, 99th percentile and maximum of a series (0 for an empty one).
+nlohmann::json percentiles(std::vector<double> values);
+
+class RunStatistics {
+ public:
+  void add(const odometry::ScanResult& result);
+  std::size_t scans() const { return total_ms_.size(); }
+  nlohmann::json toJson() const;
+
+ private:
+  std::vector<double> frontend_ms_, registration_ms_, window_ms_, map_ms_, total_ms_;
+  std::size_t degenerate_ = 0;
+};
+
+nlohmann::json countersToJson(const odometry::OdometryCounters& counters);
+nlohmann::json readStatsToJson(const io::ReadStats& stats);
+nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer);
+
+/// A few lines for the terminal at the end of a run.
+std::string formatSummary(const nlohmann::json& summary);
+
+}  // namespace liosam::pipeline
