@@ -8,7 +8,7 @@ target_include_directories(liosam_sim SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS
 
 liosam_test(sim_test
   SOURCES signal_test.cpp world_test.cpp trajectory_test.cpp scan_test.cpp sensors_test.cpp
-    recording_test.cpp
+    recording_test.cpp degeneracy_test.cpp
   DEPS liosam_sim)
 
 liosam_benchmark(sim_benchmark
