@@ -1,6 +1,7 @@
 liosam_module(registration
   SOURCES
     correspondence.cpp
+    neighbor_cache.cpp
     degeneracy.cpp
     local_map.cpp
     scan_match_factor.cpp
@@ -12,8 +13,13 @@ liosam_module(registration
 liosam_test(registration_test
   SOURCES
     test_scene.cpp
+    correspondence_test.cpp
     scan_match_factor_test.cpp
     scan_matcher_test.cpp
     voxel_downsample_test.cpp
     voxel_map_test.cpp
   DEPS liosam_registration)
+
+liosam_benchmark(registration_benchmark
+  SOURCES test_scene.cpp registration_benchmark.cpp
+  DEPS liosam_registration nanoflann::nanoflann)

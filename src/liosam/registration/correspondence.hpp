@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "liosam/registration/local_map.hpp"
+#include "liosam/registration/neighbor_cache.hpp"
 #include "liosam/registration/point_cloud.hpp"
 
 namespace liosam::registration {
@@ -53,8 +54,45 @@ struct AssociationParams {
   bool parallel = true;              // TBB over points, same result as sequential
 };
 
-/// The correspondences of a scan's features (lidar frame) at pose T_world_lidar, in the order
-/// of the input points (edges, then planes). Bit-identical with and without `parallel`.
+/// Associates one scan's features (lidar frame) with a map, pose after pose, as the
+/// Gauss-Newton iterations of the matcher or of an estimator move it. Every call returns
+/// exactly what a fresh search at that pose would (findCorrespondences), but a point whose
+/// nearest neighbours provably did not change (neighbor_cache.hpp) skips the map search, and
+/// one whose neighbour set is unchanged also skips the line/plane fit. Each point has its own
+/// slot, so the result is the same with and without `parallel`.
+class Associator {
+ public:
+  /// `map` and the clouds must outlive the Associator. Throws std::invalid_argument unless
+  /// 3 <= params.neighbors <= NeighborCache::kMaxNeighbors.
+  Associator(const LocalMap& map, const PointCloud& edges_lidar, const PointCloud& planes_lidar,
+             const AssociationParams& params = {});
+
+  /// The correspondences at pose T_world_lidar, in input order (edges, then planes).
+  Correspondences associate(const Eigen::Isometry3d& T_world_lidar);
+
+  /// Number of map searches made so far (the other point updates reused their neighbours).
+  long searches() const { return searches_; }
+
+ private:
+  /// A point's neighbours and what they fit.
+  struct PointState {
+    NeighborCache neighbors;
+    bool fitted = false;  // the current neighbour set forms an acceptable line / plane
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();     // line point, or plane normal
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // line direction (lines only)
+    double offset = 0.0;                                  // plane offset (planes only)
+  };
+
+  const LocalMap& map_;
+  const PointCloud& edges_;
+  const PointCloud& planes_;
+  AssociationParams params_;
+  std::vector<PointState> edge_states_;
+  std::vector<PointState> plane_states_;
+  long searches_ = 0;
+};
+
+/// One-shot association at pose T_world_lidar (Associator without memory).
 Correspondences findCorrespondences(const LocalMap& map, const PointCloud& edges_lidar,
                                     const PointCloud& planes_lidar,
                                     const Eigen::Isometry3d& T_world_lidar,

@@ -52,11 +52,11 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
                                 const MatcherParams& params) {
   RegistrationResult result;
   result.T_world_lidar = T_world_lidar_guess;
+  Associator associator(map, edges_lidar, planes_lidar, params.association);
   Correspondences correspondences;
   Matrix6d keep = Matrix6d::Identity();  // I - P, projector on the constrained directions
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    Correspondences current = findCorrespondences(map, edges_lidar, planes_lidar,
-                                                  result.T_world_lidar, params.association);
+    Correspondences current = associator.associate(result.T_world_lidar);
     if (current.size() < params.min_correspondences) break;
     correspondences = std::move(current);
     const NormalEquations ne = buildNormalEquations(correspondences, result.T_world_lidar);
@@ -73,6 +73,7 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
       break;
     }
   }
+  result.map_searches = associator.searches();
   if (correspondences.size() == 0) return result;
   const NormalEquations at_solution = buildNormalEquations(correspondences, result.T_world_lidar);
   result.information = at_solution.H / (params.point_sigma * params.point_sigma);

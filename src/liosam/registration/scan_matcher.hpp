@@ -40,6 +40,7 @@ struct RegistrationResult {
   int edge_correspondences = 0;
   int plane_correspondences = 0;
   double fitness = 0.0;  // rms point-to-line/plane distance (m, unweighted) at the pose
+  long map_searches = 0;  // knn searches made (the other point updates reused neighbours)
   /// From the unweighted normal matrix sum J^T J of the first iteration (same tangent as
   /// `information`). Unweighted so that the test measures the geometry of the matched
   /// features, not how far the guess is from the solution (the robust weights of a poor

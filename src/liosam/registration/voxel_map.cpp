@@ -11,16 +11,15 @@ namespace {
 /// floor(a / b) for b > 0.
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; }
 
-/// Order of knn results: nearer first, then lexicographic position.
-bool precedes(double d2_a, const Eigen::Vector3d& a, double d2_b, const Eigen::Vector3d& b) {
-  if (d2_a != d2_b) return d2_a < d2_b;
-  if (a.x() != b.x()) return a.x() < b.x();
-  if (a.y() != b.y()) return a.y() < b.y();
-  return a.z() < b.z();
-}
-
 /// Margin added to the scanned box so a centroid rounded onto a leaf border is still found.
 constexpr double kBorderMargin = 1e-6;
+
+/// Fixed-point unit of the leaf sums: 2^-20 m (exact scaling in binary floating point).
+constexpr double kFixedPointScale = 1048576.0;
+
+std::int64_t toFixedPoint(float coordinate) {
+  return std::llround(static_cast<double>(coordinate) * kFixedPointScale);
+}
 
 }  // namespace
 
@@ -29,8 +28,25 @@ VoxelMap::VoxelMap(double leaf, double search_radius)
   if (!(leaf > 0.0) || !(search_radius > 0.0)) {
     throw std::invalid_argument("VoxelMap: leaf and search radius must be > 0");
   }
-  leaves_per_cell_ = std::max(1, static_cast<int>(std::ceil(search_radius / leaf - 1e-9)));
+  leaves_per_cell_ = std::max(1, static_cast<int>(std::ceil(1.0 * search_radius / leaf - 1e-9)));
   cell_size_ = leaves_per_cell_ * leaf;
+}
+
+VoxelMap::Cell& VoxelMap::cellAt(const VoxelKey& cell_key) {
+  const std::int32_t index = cell_index_.find(cell_key);
+  if (index != VoxelHashTable::kAbsent) return cells_[index];
+  cell_index_.set(cell_key, static_cast<std::int32_t>(cells_.size()));
+  cells_.push_back({cell_key, {}, {}, {}});
+  return cells_.back();
+}
+
+void VoxelMap::eraseCell(std::int32_t index) {
+  cell_index_.erase(cells_[index].key);
+  if (index + 1 != static_cast<std::int32_t>(cells_.size())) {
+    cells_[index] = std::move(cells_.back());
+    cell_index_.set(cells_[index].key, index);
+  }
+  cells_.pop_back();
 }
 
 VoxelKey VoxelMap::cellOf(const VoxelKey& leaf_key) const {
@@ -38,14 +54,18 @@ VoxelKey VoxelMap::cellOf(const VoxelKey& leaf_key) const {
                   floorDiv(leaf_key.z(), leaves_per_cell_));
 }
 
-Eigen::Vector3f VoxelMap::centroid(const Leaf& leaf) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  int count = 0;
-  for (const Contribution& c : leaf.contributions) {
-    sum += c.sum;
-    count += c.count;
+Eigen::Vector3f VoxelMap::centroid(const LeafSum& sum) {
+  const double scale = 1.0 / (kFixedPointScale * sum.count);
+  return Eigen::Vector3f(static_cast<float>(static_cast<double>(sum.x) * scale),
+                         static_cast<float>(static_cast<double>(sum.y) * scale),
+                         static_cast<float>(static_cast<double>(sum.z) * scale));
+}
+
+int VoxelMap::leafIndex(const Cell& cell, const VoxelKey& leaf_key) {
+  for (std::size_t i = 0; i < cell.leaf_keys.size(); ++i) {
+    if (cell.leaf_keys[i] == leaf_key) return static_cast<int>(i);
   }
-  return (sum / static_cast<double>(count)).cast<float>();
+  return -1;
 }
 
 void VoxelMap::add(int id, const PointCloud& points_world) {
@@ -53,61 +73,61 @@ void VoxelMap::add(int id, const PointCloud& points_world) {
   const double inverse_leaf = 1.0 / leaf_;
   // This keyframe's points grouped by leaf, leaves in order of first appearance.
   std::unordered_map<VoxelKey, std::size_t, VoxelKeyHash> slot_of;
-  std::vector<VoxelKey> keys;
-  std::vector<Contribution> sums;
+  std::vector<KeyframeLeaf> leaves;
   for (const Eigen::Vector3f& p : points_world) {
     const VoxelKey key = voxelKeyOf(p.x(), p.y(), p.z(), inverse_leaf);
-    const auto [it, inserted] = slot_of.try_emplace(key, keys.size());
-    if (inserted) {
-      keys.push_back(key);
-      sums.push_back({id, Eigen::Vector3d::Zero(), 0});
-    }
-    sums[it->second].sum += p.cast<double>();
-    ++sums[it->second].count;
+    const auto [it, inserted] = slot_of.try_emplace(key, leaves.size());
+    if (inserted) leaves.push_back({key, {}});
+    LeafSum& sum = leaves[it->second].sum;
+    sum.x += toFixedPoint(p.x());
+    sum.y += toFixedPoint(p.y());
+    sum.z += toFixedPoint(p.z());
+    ++sum.count;
   }
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    Cell& cell = cells_[cellOf(keys[i])];
-    auto leaf_it = std::find_if(cell.leaves.begin(), cell.leaves.end(),
-                                [&](const Leaf& l) { return l.key == keys[i]; });
-    if (leaf_it == cell.leaves.end()) {
-      cell.leaves.push_back({keys[i], {}});
+  for (const KeyframeLeaf& leaf : leaves) {
+    Cell& cell = cellAt(cellOf(leaf.key));
+    int i = leafIndex(cell, leaf.key);
+    if (i < 0) {
+      i = static_cast<int>(cell.leaf_keys.size());
+      cell.leaf_keys.push_back(leaf.key);
+      cell.leaf_sums.emplace_back();
       cell.points.emplace_back();
-      leaf_it = cell.leaves.end() - 1;
       ++point_count_;
     }
-    auto& contributions = leaf_it->contributions;
-    const auto at = std::upper_bound(
-        contributions.begin(), contributions.end(), id,
-        [](int keyframe, const Contribution& c) { return keyframe < c.keyframe; });
-    contributions.insert(at, sums[i]);
-    cell.points[leaf_it - cell.leaves.begin()] = centroid(*leaf_it);
+    LeafSum& sum = cell.leaf_sums[i];
+    sum.x += leaf.sum.x;
+    sum.y += leaf.sum.y;
+    sum.z += leaf.sum.z;
+    sum.count += leaf.sum.count;
+    cell.points[i] = centroid(sum);
   }
-  keyframe_leaves_.emplace(id, std::move(keys));
+  keyframe_leaves_.emplace(id, std::move(leaves));
 }
 
 bool VoxelMap::remove(int id) {
   const auto frame_it = keyframe_leaves_.find(id);
   if (frame_it == keyframe_leaves_.end()) return false;
-  for (const VoxelKey& key : frame_it->second) {
-    const auto cell_it = cells_.find(cellOf(key));
-    Cell& cell = cell_it->second;
-    const auto leaf_index = static_cast<std::size_t>(
-        std::find_if(cell.leaves.begin(), cell.leaves.end(),
-                     [&](const Leaf& l) { return l.key == key; }) -
-        cell.leaves.begin());
-    auto& contributions = cell.leaves[leaf_index].contributions;
-    contributions.erase(std::find_if(contributions.begin(), contributions.end(),
-                                     [&](const Contribution& c) { return c.keyframe == id; }));
-    if (!contributions.empty()) {
-      cell.points[leaf_index] = centroid(cell.leaves[leaf_index]);
+  for (const KeyframeLeaf& leaf : frame_it->second) {
+    const std::int32_t cell_index = cell_index_.find(cellOf(leaf.key));
+    Cell& cell = cells_[cell_index];
+    const int i = leafIndex(cell, leaf.key);
+    LeafSum& sum = cell.leaf_sums[i];
+    sum.x -= leaf.sum.x;
+    sum.y -= leaf.sum.y;
+    sum.z -= leaf.sum.z;
+    sum.count -= leaf.sum.count;
+    if (sum.count > 0) {
+      cell.points[i] = centroid(sum);
       continue;
     }
-    cell.leaves[leaf_index] = std::move(cell.leaves.back());
-    cell.points[leaf_index] = cell.points.back();
-    cell.leaves.pop_back();
+    cell.leaf_keys[i] = cell.leaf_keys.back();
+    cell.leaf_sums[i] = cell.leaf_sums.back();
+    cell.points[i] = cell.points.back();
+    cell.leaf_keys.pop_back();
+    cell.leaf_sums.pop_back();
     cell.points.pop_back();
     --point_count_;
-    if (cell.leaves.empty()) cells_.erase(cell_it);
+    if (cell.points.empty()) eraseCell(cell_index);
   }
   keyframe_leaves_.erase(frame_it);
   return true;
@@ -115,15 +135,56 @@ bool VoxelMap::remove(int id) {
 
 void VoxelMap::clear() {
   cells_.clear();
+  cell_index_.clear();
   keyframe_leaves_.clear();
   point_count_ = 0;
 }
+
+namespace {
+
+/// A knn candidate: squared distance and the stored point.
+struct Candidate {
+  double d2;
+  const Eigen::Vector3f* point;
+};
+
+/// knn's total order: nearer first, then lexicographic position.
+bool before(const Candidate& a, const Candidate& b) {
+  if (a.d2 != b.d2) return a.d2 < b.d2;
+  const Eigen::Vector3f& p = *a.point;
+  const Eigen::Vector3f& q = *b.point;
+  if (p.x() != q.x()) return p.x() < q.x();
+  if (p.y() != q.y()) return p.y() < q.y();
+  return p.z() < q.z();
+}
+
+/// The k best candidates so far, in order.
+struct Best {
+  std::array<Candidate, Neighbors::kCapacity> items;
+  int size = 0;
+  int k = 0;
+  bool full() const { return size == k; }
+  double worst() const { return items[size - 1].d2; }
+  void offer(const Candidate& c) {
+    if (full() && !before(c, items[k - 1])) return;
+    int i = full() ? k - 1 : size++;
+    while (i > 0 && before(c, items[i - 1])) {
+      items[i] = items[i - 1];
+      --i;
+    }
+    items[i] = c;
+  }
+};
+
+}  // namespace
 
 Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   if (k <= 0 || k > Neighbors::kCapacity) {
     throw std::invalid_argument("VoxelMap::knn: k must be in [1, Neighbors::kCapacity]");
   }
-  Neighbors result;
+  // Cells overlapping the search ball, the query's own first, then by distance of their box
+  // (per-axis distances, squared); a cell farther than the current k-th neighbour cannot
+  // improve the result, nor can any after it.
   const double r2 = search_radius_ * search_radius_;
   const double inverse_leaf = 1.0 / leaf_;
   const double reach = search_radius_ + kBorderMargin;
@@ -131,30 +192,49 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
                                         query.z() - reach, inverse_leaf));
   const VoxelKey hi = cellOf(voxelKeyOf(query.x() + reach, query.y() + reach,
                                         query.z() + reach, inverse_leaf));
-  for (int x = lo.x(); x <= hi.x(); ++x) {
-    for (int y = lo.y(); y <= hi.y(); ++y) {
-      for (int z = lo.z(); z <= hi.z(); ++z) {
-        const auto cell_it = cells_.find(VoxelKey(x, y, z));
-        if (cell_it == cells_.end()) continue;
-        for (const Eigen::Vector3f& pf : cell_it->second.points) {
-          const Eigen::Vector3d p = pf.cast<double>();
-          const double d2 = (p - query).squaredNorm();
-          if (d2 > r2) continue;
-          if (result.size == k &&
-              !precedes(d2, p, result.squared_distances[k - 1], result.points[k - 1])) {
-            continue;
-          }
-          int i = result.size < k ? result.size++ : k - 1;
-          while (i > 0 && precedes(d2, p, result.squared_distances[i - 1], result.points[i - 1])) {
-            result.squared_distances[i] = result.squared_distances[i - 1];
-            result.points[i] = result.points[i - 1];
-            --i;
-          }
-          result.squared_distances[i] = d2;
-          result.points[i] = p;
+  constexpr int kMaxSpan = 4;  // cells are at least the radius wide
+  double axis_d2[3][kMaxSpan];
+  for (int a = 0; a < 3; ++a) {
+    for (int c = lo(a); c <= hi(a) && c - lo(a) < kMaxSpan; ++c) {
+      const double below = c * cell_size_ - kBorderMargin - query(a);
+      const double above = query(a) - (c + 1) * cell_size_ - kBorderMargin;
+      const double d = std::max({below, above, 0.0});
+      axis_d2[a][c - lo(a)] = d * d;
+    }
+  }
+  std::array<std::pair<double, std::int32_t>, kMaxSpan * kMaxSpan * kMaxSpan> cells;
+  int cell_count = 0;
+  for (int x = lo.x(); x <= hi.x() && x - lo.x() < kMaxSpan; ++x) {
+    for (int y = lo.y(); y <= hi.y() && y - lo.y() < kMaxSpan; ++y) {
+      const double dxy = axis_d2[0][x - lo.x()] + axis_d2[1][y - lo.y()];
+      for (int z = lo.z(); z <= hi.z() && z - lo.z() < kMaxSpan; ++z) {
+        const double d2 = dxy + axis_d2[2][z - lo.z()];
+        if (d2 > r2) continue;
+        const std::int32_t index = cell_index_.find(VoxelKey(x, y, z));
+        if (index == VoxelHashTable::kAbsent) continue;
+        int i = cell_count++;
+        while (i > 0 && cells[i - 1].first > d2) {
+          cells[i] = cells[i - 1];
+          --i;
         }
+        cells[i] = {d2, index};
       }
     }
+  }
+  Best best;
+  best.k = k;
+  for (int c = 0; c < cell_count; ++c) {
+    if (best.full() && cells[c].first > best.worst()) break;
+    for (const Eigen::Vector3f& pf : cells_[cells[c].second].points) {
+      const double d2 = squaredDistance(pf, query);
+      if (d2 <= r2) best.offer({d2, &pf});
+    }
+  }
+  Neighbors result;
+  result.size = best.size;
+  for (int i = 0; i < best.size; ++i) {
+    result.points[i] = best.items[i].point->cast<double>();
+    result.squared_distances[i] = best.items[i].d2;
   }
   return result;
 }
@@ -162,9 +242,9 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
 PointCloud VoxelMap::points() const {
   std::vector<std::pair<VoxelKey, Eigen::Vector3f>> keyed;
   keyed.reserve(point_count_);
-  for (const auto& [cell_key, cell] : cells_) {
-    for (std::size_t i = 0; i < cell.leaves.size(); ++i) {
-      keyed.emplace_back(cell.leaves[i].key, cell.points[i]);
+  for (const Cell& cell : cells_) {
+    for (std::size_t i = 0; i < cell.points.size(); ++i) {
+      keyed.emplace_back(cell.leaf_keys[i], cell.points[i]);
     }
   }
   std::sort(keyed.begin(), keyed.end(),

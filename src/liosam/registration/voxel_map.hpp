@@ -11,25 +11,38 @@
 //
 // Structure: two nested world-anchored grids. The *leaf* grid (leaf size, e.g. 0.2 m edges,
 // 0.4 m planes) holds one map point per occupied leaf: the centroid of every keyframe point
-// that fell in it (LIO-SAM's VoxelGrid over the merged sub-keyframes). Each leaf keeps the
-// per-keyframe sums, so removing a keyframe subtracts exactly its points. The leaves are
-// stored in a hash map of *cells* (an integer number of leaves wide, at least the search
-// radius), each holding its leaves' points contiguously for the search.
+// that fell in it (LIO-SAM's VoxelGrid over the merged sub-keyframes). A leaf keeps the sum
+// of its points in fixed point (integer multiples of 2^-20 m, below a micrometre), so sums
+// are exact: removing a keyframe subtracts exactly what it added, and the centroid does not
+// depend on the order in which keyframes came and went. Each keyframe remembers its per-leaf
+// sums for that. The leaves are stored in a hash table of *cells* (an integer number of
+// leaves wide, at least the search radius), each holding its leaves' points contiguously.
 //
-// Determinism: a leaf's centroid is summed over keyframes in increasing id order, and knn
-// orders its results by (distance, x, y, z), so results depend only on the set of keyframes
-// in the map, not on the order of insertions and removals nor on hash iteration order.
+// Determinism: integer sums and knn's total order (distance, then x, y, z) make every
+// result depend only on the set of keyframes in the map, not on the order of insertions and
+// removals nor on hash iteration order.
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "liosam/registration/point_cloud.hpp"
+#include "liosam/registration/voxel_hash_table.hpp"
 #include "liosam/registration/voxel_key.hpp"
 
 namespace liosam::registration {
+
+/// The metric knn orders by, evaluated in one fixed order so that every caller that must
+/// agree with knn bit for bit (NeighborCache, tests) computes the same value.
+inline double squaredDistance(const Eigen::Vector3f& p, const Eigen::Vector3d& q) {
+  const double dx = static_cast<double>(p.x()) - q.x();
+  const double dy = static_cast<double>(p.y()) - q.y();
+  const double dz = static_cast<double>(p.z()) - q.z();
+  return dx * dx + dy * dy + dz * dz;
+}
 
 /// The k nearest map points of a query, nearest first, all within the search radius.
 struct Neighbors {
@@ -66,29 +79,37 @@ class VoxelMap {
   PointCloud points() const;
 
  private:
-  struct Contribution {
-    int keyframe;
-    Eigen::Vector3d sum;
-    int count;
+  /// Sum of points in fixed point (units of 2^-20 m) and their number.
+  struct LeafSum {
+    std::int64_t x = 0, y = 0, z = 0;
+    std::int32_t count = 0;
   };
-  struct Leaf {
+  struct KeyframeLeaf {
     VoxelKey key;
-    std::vector<Contribution> contributions;  // sorted by keyframe id
+    LeafSum sum;
   };
   struct Cell {
-    std::vector<Eigen::Vector3f> points;  // points[i] is the centroid of leaves[i]
-    std::vector<Leaf> leaves;
+    VoxelKey key;
+    std::vector<Eigen::Vector3f> points;  // points[i] is the centroid of leaf i
+    std::vector<VoxelKey> leaf_keys;
+    std::vector<LeafSum> leaf_sums;
   };
 
   VoxelKey cellOf(const VoxelKey& leaf_key) const;
-  static Eigen::Vector3f centroid(const Leaf& leaf);
+  static Eigen::Vector3f centroid(const LeafSum& sum);
+  /// Index of the leaf in the cell, or -1.
+  static int leafIndex(const Cell& cell, const VoxelKey& leaf_key);
 
   double leaf_;
   double search_radius_;
   int leaves_per_cell_;
   double cell_size_;
-  std::unordered_map<VoxelKey, Cell, VoxelKeyHash> cells_;
-  std::unordered_map<int, std::vector<VoxelKey>> keyframe_leaves_;
+  Cell& cellAt(const VoxelKey& cell_key);  // creates it when absent
+  void eraseCell(std::int32_t index);
+
+  std::vector<Cell> cells_;
+  VoxelHashTable cell_index_;  // cell key -> index in cells_
+  std::unordered_map<int, std::vector<KeyframeLeaf>> keyframe_leaves_;
   std::size_t point_count_ = 0;
 };
 

@@ -18,23 +18,21 @@ PointCloud randomCloud(std::uint32_t seed, int n, float extent) {
   return points;
 }
 
-/// Brute-force reference: the k nearest points within the radius, ordered as VoxelMap does.
-std::vector<Eigen::Vector3d> bruteForceKnn(const PointCloud& points, const Eigen::Vector3d& q,
-                                           int k, double radius) {
+/// Brute-force reference: all points within the radius with their squared distances, in
+/// VoxelMap's order (distance, then x, y, z).
+std::vector<std::pair<double, Eigen::Vector3d>> bruteForceKnn(const PointCloud& points, const Eigen::Vector3d& q,
+                                                           double radius) {
   std::vector<std::pair<double, Eigen::Vector3d>> within;
   for (const auto& pf : points) {
-    const Eigen::Vector3d p = pf.cast<double>();
-    const double d2 = (p - q).squaredNorm();
-    if (d2 <= radius * radius) within.emplace_back(d2, p);
+    const double d2 = squaredDistance(pf, q);
+    if (d2 <= radius * radius) within.emplace_back(d2, pf.cast<double>());
   }
   std::sort(within.begin(), within.end(), [](const auto& a, const auto& b) {
     if (a.first != b.first) return a.first < b.first;
     return std::lexicographical_compare(a.second.data(), a.second.data() + 3, b.second.data(),
                                         b.second.data() + 3);
   });
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < std::min<int>(k, within.size()); ++i) out.push_back(within[i].second);
-  return out;
+  return within;
 }
 
 void expectSameMap(const VoxelMap& a, const VoxelMap& b) {
@@ -56,11 +54,11 @@ TEST(VoxelMap, KnnEqualsBruteForceWithinTheRadius) {
     const Eigen::Vector3d q(u(rng), u(rng), 0.3 * u(rng));
     for (int k : {1, 5, 16}) {
       const Neighbors got = map.knn(q, k);
-      const auto expected = bruteForceKnn(points, q, k, 1.0);
-      ASSERT_EQ(got.size, static_cast<int>(expected.size()));
+      const auto expected = bruteForceKnn(points, q, 1.0);
+      ASSERT_EQ(got.size, std::min<int>(k, expected.size()));
       for (int i = 0; i < got.size; ++i) {
-        ASSERT_EQ(got.points[i], expected[i]);
-        ASSERT_EQ(got.squared_distances[i], (expected[i] - q).squaredNorm());
+        ASSERT_EQ(got.points[i], expected[i].second);
+        ASSERT_EQ(got.squared_distances[i], expected[i].first);
       }
       if (got.size == k) ++with_neighbours;
     }
