@@ -25,6 +25,11 @@ liosam_test(frontend_test
     voxel_downsample_test.cpp
   DEPS liosam_frontend)
 
+# On simulated scans; the simulated IMU is integrated with the IMU layer's propagation.
+liosam_test(frontend_sim_test
+  SOURCES front_end_sim_test.cpp
+  DEPS liosam_frontend liosam_sim liosam_imu)
+
 liosam_benchmark(frontend_benchmark
   SOURCES frontend_benchmark.cpp test_scene.cpp
-  DEPS liosam_frontend)
+  DEPS liosam_frontend liosam_sim)

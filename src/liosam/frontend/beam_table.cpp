@@ -55,8 +55,7 @@ std::size_t clearCuts(const std::vector<double>& sorted, const std::vector<std::
 }  // namespace
 
 double elevationOf(const LidarPoint& p) {
-  return std::atan2(static_cast<double>(p.z), std::hypot(static_cast<double>(p.x),
-                                                         static_cast<double>(p.y)));
+  return std::atan2(p.z, std::sqrt(p.x * p.x + p.y * p.y));  // float: ~1e-7 rad
 }
 
 std::optional<BeamTable> knownBeamTable(LidarType type, int n_scan) {

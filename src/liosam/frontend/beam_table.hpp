@@ -14,6 +14,7 @@ struct BeamTable {
   std::vector<double> elevations;  // radians, strictly ascending; ring r <-> elevations[r]
 };
 
+/// Elevation in single precision (~1e-7 rad, far below any beam spacing).
 double elevationOf(const LidarPoint& p);
 
 /// The published beam layout of a sensor, when it is unambiguous from type and beam count:

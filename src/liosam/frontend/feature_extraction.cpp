@@ -12,17 +12,21 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
                                const SectorParams& sectors) {
   const std::vector<float> curvature = ringCurvature(scan, smoothness);
   const std::vector<std::uint8_t> unreliable = unreliablePoints(scan, smoothness);
+  const std::vector<std::uint8_t> grazing = grazingPoints(scan, smoothness);
   std::vector<std::uint8_t> picked = unreliable;
   std::vector<std::uint8_t> is_edge(scan.points.size(), 0);
   const int w = smoothness.half_window;
   FeatureSet features;
   features.unreliable = static_cast<std::size_t>(std::count(unreliable.begin(), unreliable.end(), 1));
 
-  const auto suppress = [&](int i, int step, int begin, int end) {
+  // Marks up to w points on one side of a picked edge, stopping at a column gap.
+  const auto suppress = [&](const Ring& ring, int i, int direction) {
     for (int l = 1; l <= w; ++l) {
-      const int k = i + step * l;
-      if (k < begin || k >= end) break;
-      if (std::abs(scan.points[k].column - scan.points[k - step].column) >
+      const int k = ring.step(i, direction * l);
+      const int previous = ring.step(i, direction * (l - 1));
+      const int from = direction > 0 ? previous : k;
+      const int to = direction > 0 ? k : previous;
+      if (columnGap(scan.points[from].column, scan.points[to].column, scan.columns) >
           sectors.suppression_max_column_gap) {
         break;
       }
@@ -34,18 +38,15 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
   plane_candidates.reserve(scan.points.size());
   std::vector<int> order;
   for (int r = 0; r < scan.rows; ++r) {
-    const int ring_begin = scan.row_begin[r];
-    const int ring_end = scan.row_begin[r + 1];
-    const int begin = ring_begin + w;
-    const int n = ring_end - w - begin;
-    if (n <= 0) continue;
+    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
+    const int n = ring.size();
+    if (n < 2 * w + 1) continue;
     for (int s = 0; s < sectors.sectors; ++s) {
-      const int sp = begin + n * s / sectors.sectors;
-      const int ep = begin + n * (s + 1) / sectors.sectors;
-      if (sp >= ep) continue;
+      const int sp = ring.begin + n * s / sectors.sectors;
+      const int ep = ring.begin + n * (s + 1) / sectors.sectors;
       order.clear();  // edge candidates, sharpest first
       for (int i = sp; i < ep; ++i) {
-        if (curvature[i] > config.edge_threshold && !picked[i]) order.push_back(i);
+        if (curvature[i] > config.edge_threshold && !picked[i] && !grazing[i]) order.push_back(i);
       }
       std::sort(order.begin(), order.end(), [&](int a, int b) {
         return curvature[a] != curvature[b] ? curvature[a] > curvature[b] : a < b;
@@ -58,11 +59,12 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
         is_edge[i] = 1;
         picked[i] = 1;
         features.edges.push_back(points[i]);
-        suppress(i, +1, ring_begin, ring_end);
-        suppress(i, -1, ring_begin, ring_end);
+        suppress(ring, i, +1);
+        suppress(ring, i, -1);
       }
       for (int i = sp; i < ep; ++i) {
-        if (!is_edge[i] && !unreliable[i] && curvature[i] < config.surf_threshold) {
+        if (!is_edge[i] && !unreliable[i] && curvature[i] >= 0.f &&
+            curvature[i] < config.surf_threshold) {
           plane_candidates.push_back(points[i]);
         }
       }

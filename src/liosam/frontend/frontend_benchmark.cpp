@@ -1,5 +1,7 @@
 // ms per VLP-16 scan for the front end: projection + de-skew + features, and the pieces.
-// Scene: the analytic test room, sensor turning at 115 deg/s and moving at 2.5 m/s.
+// Scenes: the analytic test room (every ray returns: 28 800 points), sensor turning at
+// 115 deg/s and moving at 2.5 m/s; and a simulated scan of the "walking" scenario
+// (liosam_sim: buildings, poles, trees, sky).
 #include <benchmark/benchmark.h>
 
 #include "liosam/core/so3.hpp"
@@ -7,6 +9,8 @@
 #include "liosam/frontend/front_end.hpp"
 #include "liosam/frontend/projection.hpp"
 #include "liosam/frontend/test_scene.hpp"
+#include "liosam/sim/lidar_simulator.hpp"
+#include "liosam/sim/scenario.hpp"
 
 namespace liosam::frontend {
 namespace {
@@ -57,6 +61,24 @@ void BM_ProcessScanWithoutRingAndTime(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ProcessScanWithoutRingAndTime)->Unit(benchmark::kMillisecond);
+
+void BM_ProcessScanSimulatedWalk(benchmark::State& state) {
+  sim::ScenarioOptions options;
+  options.name = "walking";
+  options.duration = 12.0;
+  const sim::Scenario sc = sim::makeScenario(options);
+  const double stamp = sc.start_time + 10.0;
+  const LidarScan scan =
+      sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, stamp, 0);
+  Trajectory imu;
+  for (double t = stamp - 0.01; t <= stamp + 0.11; t += 0.005) imu.push_back({t, sc.trajectory.pose(t)});
+  const Config config;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(processScan(scan, imu, sc.T_imu_lidar, config, std::nullopt));
+  }
+  state.counters["points"] = static_cast<double>(scan.points.size());
+}
+BENCHMARK(BM_ProcessScanSimulatedWalk)->Unit(benchmark::kMillisecond);
 
 void BM_Projection(benchmark::State& state) {
   const Fixture& f = fixture();

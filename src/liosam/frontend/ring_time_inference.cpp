@@ -33,9 +33,7 @@ std::size_t sampleStride(std::size_t n_points, int n_scan) {
   return stride;
 }
 
-double azimuthOf(const LidarPoint& p) {
-  return std::atan2(static_cast<double>(p.y), static_cast<double>(p.x));
-}
+double azimuthOf(const LidarPoint& p) { return std::atan2(p.y, p.x); }  // float: ~1e-7 rad
 
 /// Angle in [lo, lo + 2 pi).
 double wrapFrom(double a, double lo) { return a - kTwoPi * std::floor((a - lo) / kTwoPi); }
@@ -73,13 +71,18 @@ TimeInference inferTimesFromAzimuth(std::vector<LidarPoint>& points, const Lidar
   int n_rings = 0;
   for (const auto& p : points) n_rings = std::max(n_rings, p.ring + 1);
 
+  std::vector<double> azimuth(points.size(), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (finite(points[i])) azimuth[i] = azimuthOf(points[i]);
+  }
   // Net and total azimuth sweep along each ring in array order.
   std::vector<double> last(n_rings, 0.0);
   std::vector<char> seen(n_rings, 0);
   double net = 0.0, total = 0.0;
-  for (const auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const LidarPoint& p = points[i];
     if (p.ring < 0 || !finite(p)) continue;
-    const double a = azimuthOf(p);
+    const double a = azimuth[i];
     if (seen[p.ring]) {
       const double d = wrapAngle(a - last[p.ring]);
       net += d;
@@ -94,24 +97,27 @@ TimeInference inferTimesFromAzimuth(std::vector<LidarPoint>& points, const Lidar
   info.spin = info.firing_order && net > 0.0 ? 1 : -1;
   info.start_azimuth = M_PI;
   if (info.firing_order) {
-    for (const auto& p : points) {
-      if (p.ring >= 0 && finite(p)) {
-        info.start_azimuth = azimuthOf(p);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (points[i].ring >= 0 && finite(points[i])) {
+        info.start_azimuth = azimuth[i];
         break;
       }
     }
   }
 
   const double seconds_per_radian = lidar.scan_period / kTwoPi;
+  // Unsorted: a point up to half a column before the start azimuth is at the start.
+  const double half_column = M_PI / std::max(lidar.horizon_scan, 1);
   std::vector<double> swept(n_rings, 0.0);
   std::fill(seen.begin(), seen.end(), 0);
-  for (auto& p : points) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    LidarPoint& p = points[i];
     if (!finite(p)) continue;
-    const double a = azimuthOf(p);
+    const double a = azimuth[i];
     const double from_start = info.spin * (a - info.start_azimuth);
     double angle;
     if (!info.firing_order || p.ring < 0) {
-      angle = wrapFrom(from_start, info.firing_order ? -kStartTolerance : 0.0);
+      angle = wrapFrom(from_start, info.firing_order ? -kStartTolerance : -half_column);
     } else if (!seen[p.ring]) {
       angle = wrapFrom(from_start, -kStartTolerance);
       seen[p.ring] = 1;

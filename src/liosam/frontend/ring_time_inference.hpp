@@ -11,7 +11,8 @@
 // azimuth are read from that order and each point's angle swept since the start is
 // accumulated along its ring. Otherwise (unsorted points) the standard spin is assumed:
 // clockwise seen from above (azimuth decreasing) starting at azimuth +pi (the -x axis,
-// behind the sensor, the centre of column 0 of the range image).
+// behind the sensor, the centre of column 0 of the range image; points up to half a
+// column before it count as at the start).
 // Livox-style clouds without times are taken to be in firing order, evenly spread over
 // one scan period.
 #include <vector>

@@ -8,15 +8,34 @@ namespace liosam::frontend {
 
 std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessParams& params) {
   const int w = params.half_window;
-  std::vector<float> curvature(scan.points.size(), -1.f);
+  const auto& pts = scan.points;
+  std::vector<float> curvature(pts.size(), -1.f);
   for (int r = 0; r < scan.rows; ++r) {
-    const int begin = scan.row_begin[r];
-    const int end = scan.row_begin[r + 1];
-    for (int i = begin + w; i < end - w; ++i) {
-      double sum = -2.0 * w * scan.points[i].range;
-      for (int j = 1; j <= w; ++j) {
-        sum += static_cast<double>(scan.points[i - j].range) + scan.points[i + j].range;
+    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
+    if (ring.size() < 2 * w + 1) continue;
+    for (int i = ring.begin; i < ring.end; ++i) {
+      // The window stops at a column gap; both sides then use as many points as the
+      // shorter one has, and the sum is scaled to a full window.
+      int reach[2] = {0, 0};
+      for (int side = 0; side < 2; ++side) {
+        const int direction = side == 0 ? -1 : 1;
+        int last = i;
+        while (reach[side] < w) {
+          const int k = ring.step(last, direction);
+          const int gap = direction > 0 ? columnGap(pts[last].column, pts[k].column, scan.columns)
+                                        : columnGap(pts[k].column, pts[last].column, scan.columns);
+          if (gap >= params.occlusion_max_column_gap) break;
+          last = k;
+          ++reach[side];
+        }
       }
+      const int m = std::min(reach[0], reach[1]);
+      if (m == 0) continue;
+      double sum = -2.0 * m * pts[i].range;
+      for (int j = 1; j <= m; ++j) {
+        sum += static_cast<double>(pts[ring.step(i, -j)].range) + pts[ring.step(i, j)].range;
+      }
+      sum *= static_cast<double>(w) / m;
       curvature[i] = static_cast<float>(sum * sum);
     }
   }
@@ -26,34 +45,107 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
 std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
                                            const SmoothnessParams& params) {
   const int w = params.half_window;
-  std::vector<std::uint8_t> bad(scan.points.size(), 0);
   const auto& pts = scan.points;
-  const auto mark = [&](int from, int to, int begin, int end) {  // inclusive, clipped to ring
-    for (int k = std::max(from, begin); k <= std::min(to, end - 1); ++k) bad[k] = 1;
-  };
+  std::vector<std::uint8_t> bad(pts.size(), 0);
   for (int r = 0; r < scan.rows; ++r) {
-    const int begin = scan.row_begin[r];
-    const int end = scan.row_begin[r + 1];
-    mark(begin, begin + w - 1, begin, end);
-    mark(end - w, end - 1, begin, end);
-    for (int i = begin; i + 1 < end; ++i) {
-      if (std::abs(pts[i + 1].column - pts[i].column) >= params.occlusion_max_column_gap) continue;
-      const float near_to_far = pts[i].range - pts[i + 1].range;
-      if (near_to_far > params.occlusion_depth) {
-        mark(i - w, i, begin, end);
-      } else if (-near_to_far > params.occlusion_depth) {
-        mark(i + 1, i + 1 + w, begin, end);
+    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
+    if (ring.size() < 2 * w + 1) {
+      std::fill(bad.begin() + ring.begin, bad.begin() + ring.end, 1);
+      continue;
+    }
+    for (int i = ring.begin; i < ring.end; ++i) {
+      const int next = ring.step(i, 1);
+      if (columnGap(pts[i].column, pts[next].column, scan.columns) >=
+          params.occlusion_max_column_gap) {
+        continue;
+      }
+      // Up to w + 1 points on the far side, as long as they are behind the near point.
+      const auto markBehind = [&](int far, int direction, float near_range) {
+        for (int k = 0; k <= w; ++k) {
+          const int j = ring.step(far, direction * k);
+          if (!(pts[j].range - near_range > params.occlusion_depth)) break;
+          bad[j] = 1;
+        }
+      };
+      if (pts[i].range - pts[next].range > params.occlusion_depth) {
+        markBehind(i, -1, pts[next].range);
+      } else if (pts[next].range - pts[i].range > params.occlusion_depth) {
+        markBehind(next, 1, pts[i].range);
       }
     }
-    for (int i = begin + 1; i + 1 < end; ++i) {
+    // Scattered returns (foliage): depth jumps back and forth inside the window.
+    std::vector<std::int8_t> jump(ring.size());  // sign of the jump to the next point
+    for (int i = ring.begin; i < ring.end; ++i) {
+      const float d = pts[ring.step(i, 1)].range - pts[i].range;
+      jump[i - ring.begin] = d > params.occlusion_depth ? 1 : d < -params.occlusion_depth ? -1 : 0;
+    }
+    for (int i = ring.begin; i < ring.end; ++i) {
+      int reversals = 0, last = 0;
+      for (int k = -w; k < w; ++k) {
+        const int j = jump[ring.step(i, k) - ring.begin];
+        if (j == 0) continue;
+        reversals += last != 0 && j != last;
+        last = j;
+      }
+      if (reversals >= params.max_window_reversals) bad[i] = 1;
+    }
+    for (int i = ring.begin; i < ring.end; ++i) {
       const float limit = params.parallel_ratio * pts[i].range;
-      if (std::abs(pts[i - 1].range - pts[i].range) > limit &&
-          std::abs(pts[i + 1].range - pts[i].range) > limit) {
+      if (std::abs(pts[ring.step(i, -1)].range - pts[i].range) > limit &&
+          std::abs(pts[ring.step(i, 1)].range - pts[i].range) > limit) {
         bad[i] = 1;
       }
     }
   }
   return bad;
+}
+
+std::vector<std::uint8_t> grazingPoints(const ProjectedScan& scan,
+                                        const SmoothnessParams& params) {
+  const double cos_limit = std::cos(params.min_incidence_deg * M_PI / 180.0);
+  const auto& pts = scan.points;
+  std::vector<std::uint8_t> grazing(pts.size(), 0);
+  // Whether the segment from p to q lies within the limit angle of p's beam.
+  const auto alongBeam = [&](const ProjectedPoint& p, const ProjectedPoint& q) {
+    const Eigen::Vector3d v = (q.xyz - p.xyz).cast<double>();
+    return std::abs(v.dot(p.xyz.cast<double>())) > cos_limit * v.norm() * p.range;
+  };
+  constexpr int kMaxRingGap = 2;  // columns
+  for (int r = 0; r < scan.rows; ++r) {  // along the ring: only the nearer neighbour counts
+    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
+    if (ring.size() < 2) continue;
+    for (int i = ring.begin; i < ring.end; ++i) {
+      const int next = ring.step(i, 1);
+      if (columnGap(pts[i].column, pts[next].column, scan.columns) > kMaxRingGap) continue;
+      const int near = pts[i].range < pts[next].range ? i : next;
+      const int far = near == i ? next : i;
+      if (alongBeam(pts[far], pts[near])) grazing[far] = 1;
+    }
+  }
+  // Across rings: grazing when a nearer neighbour above / below in the same column lies
+  // along the beam, or the only one there is does (bottom ring on the ground).
+  enum : std::uint8_t { kOne = 1, kTwo = 2, kNearAlong = 4, kFarAlong = 8 };
+  std::vector<std::uint8_t> vertical(pts.size(), 0);
+  const auto note = [&](int i, int j) {  // neighbour j of point i
+    vertical[i] += kOne;  // kOne, then kTwo
+    if (alongBeam(pts[i], pts[j])) vertical[i] |= pts[j].range < pts[i].range ? kNearAlong : kFarAlong;
+  };
+  for (int r = 0; r + 1 < scan.rows; ++r) {  // rows r and r + 1, matched by column
+    int j = scan.row_begin[r + 1];
+    const int j_end = scan.row_begin[r + 2];
+    for (int i = scan.row_begin[r]; i < scan.row_begin[r + 1] && j < j_end; ++i) {
+      while (j < j_end && pts[j].column < pts[i].column) ++j;
+      if (j == j_end || pts[j].column != pts[i].column) continue;
+      note(i, j);
+      note(j, i);
+    }
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::uint8_t v = vertical[i];
+    const bool single = (v & (kOne | kTwo)) == kOne;
+    if ((v & kNearAlong) || (single && (v & kFarAlong))) grazing[i] = 1;
+  }
+  return grazing;
 }
 
 }  // namespace liosam::frontend
