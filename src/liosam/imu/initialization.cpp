@@ -126,10 +126,18 @@ InitialState initializeState(const ImuBuffer& imu, double t, const ImuConfig& cf
   if (cfg.use_orientation && validOrientation(at_t)) {
     const Quat reported =
         (*at_t.orientation * Quat(extrinsic.R_orientation_correction)).normalized();
-    s.q = opt.use_orientation_yaw ? reported : withoutYaw(reported);
-    tilt_sigma = opt.orientation_tilt_sigma;
+    const Quat yaw = opt.use_orientation_yaw ? Quat(reported * withoutYaw(reported).conjugate())
+                                             : Quat::Identity();
+    if (out.static_start) {
+      // A still accelerometer gives the tilt the IMU's own integration is consistent with;
+      // the reported orientation contributes its heading only.
+      s.q = yaw * withoutYaw(s.q);
+    } else {
+      s.q = yaw * withoutYaw(reported);
+      tilt_sigma = opt.orientation_tilt_sigma;
+    }
     if (opt.use_orientation_yaw) yaw_sigma = opt.orientation_yaw_sigma;
-    out.used_orientation = true;
+    out.used_orientation = opt.use_orientation_yaw || !out.static_start;
   } else if (cfg.use_orientation && at_t.orientation) {
     spdlog::warn("IMU initialization at t={:.6f}: reported orientation is not a unit "
                  "quaternion; using the accelerometer", t);

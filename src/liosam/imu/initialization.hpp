@@ -14,10 +14,12 @@
 //   window, assumed below `moving_max_mean_acc`, which sets the tilt sigma
 //   (atan(moving_max_mean_acc / g)). Gyro bias 0 with `moving_gyr_bias_sigma`, velocity 0
 //   with `moving_velocity_sigma` (to be solved from the lidar).
-// 9-axis IMU (config.use_orientation and valid orientations in the window): roll/pitch from
-//   the reported orientation at t, q_world_imu = q_reported * R_orientation_correction, with
-//   `orientation_tilt_sigma`; the yaw is taken too when use_orientation_yaw (e.g. for GPS
-//   with useImuHeadingInitialization), else the world frame's yaw is that of the start.
+// 9-axis IMU (config.use_orientation and a valid orientation at t), with
+//   q_world_imu = q_reported * R_orientation_correction: on a moving start roll/pitch come
+//   from it (`orientation_tilt_sigma`); on a still start the accelerometer's tilt is kept (it
+//   is the gravity the IMU's own integration sees, and a 9-axis unit's tilt output carries
+//   its own filter error). Its yaw is taken when use_orientation_yaw (e.g. for GPS with
+//   useImuHeadingInitialization), else the world frame's yaw is that of the start.
 // Position 0; position and yaw (the gauge) get `gauge_sigma`.
 #include <cstddef>
 

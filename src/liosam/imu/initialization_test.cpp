@@ -137,6 +137,30 @@ TEST(Initialization, NineAxisOrientationGivesRollPitchAndOptionallyYaw) {
   EXPECT_FALSE(initializeState(imu, 2.5, config, extrinsic).used_orientation);
 }
 
+TEST(Initialization, StillStartKeepsAccelerometerTiltAndTakesOnlyTheHeading) {
+  // A 9-axis unit whose orientation output is tilted by 1 degree (its filter error): on a
+  // still start the accelerometer's tilt is used, the reported heading only on request.
+  ImuConfig config;
+  config.use_orientation = true;
+  const test::AnalyticMotion m = test::stillMotion(0.1, -0.2, 0.7);
+  std::vector<ImuSample> samples = m.samples(0.0, 1.5, 200.0);
+  const Quat tilted = so3::exp(Vec3(kDeg, 0.0, 0.0)) * m.q(0.0);
+  for (ImuSample& s : samples) s.orientation = tilted;
+  const ImuBuffer imu = bufferOf(samples);
+  const InitialState plain = initializeState(imu, 1.5, config, {});
+  EXPECT_TRUE(plain.static_start);
+  EXPECT_FALSE(plain.used_orientation);
+  EXPECT_LT(tiltError(plain.state.q, m.q(0.0)), 1e-6);
+  EXPECT_NEAR(yawOf(plain.state.q), 0.0, 1e-12);
+
+  InitializationOptions with_yaw;
+  with_yaw.use_orientation_yaw = true;
+  const InitialState headed = initializeState(imu, 1.5, config, {}, with_yaw);
+  EXPECT_TRUE(headed.used_orientation);
+  EXPECT_LT(tiltError(headed.state.q, m.q(0.0)), 1e-6);
+  EXPECT_NEAR(yawOf(headed.state.q), yawOf(tilted), 1e-9);
+}
+
 TEST(Initialization, PriorCovariancesAreUsable) {
   const test::AnalyticMotion m = test::stillMotion(0.3, -0.2, 0.0);
   const InitialState init = initializeState(bufferOf(m.samples(0.0, 1.5, 200.0)), 1.5, {}, {});
