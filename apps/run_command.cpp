@@ -28,7 +28,7 @@ void listTopics(const std::string& bag) {
 
 struct RunArgs {
   pipeline::RunOptions options;
-  std::string config = "config/params.yaml";
+  std::string config;  // empty: the built-in defaults (those of config/params.yaml)
   bool list_topics = false;
 };
 
@@ -41,7 +41,7 @@ void addRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "Process a ROS1 bag: trajectory, maps and a run summary");
   run->add_option("--bag,-b", args->options.bag, "ROS1 bag to read")->required();
-  run->add_option("--config,-c", args->config, "params.yaml (LIO-SAM format)");
+  run->add_option("--config,-c", args->config, "params.yaml (LIO-SAM format); default: built-in defaults, as in config/params.yaml");
   run->add_option("--out,-o", args->options.out_dir, "output folder (created; only it is written)");
   run->add_option("--duration", args->options.max_duration, "process only the first S seconds");
   run->add_flag("--quiet,-q", args->options.quiet, "no progress bar, warnings and errors only");
@@ -54,7 +54,7 @@ void addRunCommand(CLI::App& app) {
       }
       if (args->options.out_dir.empty()) throw std::runtime_error("--out is required to run");
       if (args->options.quiet) spdlog::set_level(spdlog::level::warn);
-      const Config config = loadConfig(args->config);
+      const Config config = args->config.empty() ? Config{} : loadConfig(args->config);
       std::signal(SIGINT, onSignal);
       std::signal(SIGTERM, onSignal);
       const auto summary = pipeline::runBag(config, args->options, &g_interrupted);

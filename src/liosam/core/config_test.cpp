@@ -97,6 +97,47 @@ TEST(Config, ShippedParamsLoadWithoutWarnings) {
   EXPECT_EQ(c.loop.search_num, 12);
   EXPECT_DOUBLE_EQ(c.mapping.process_interval, 0.0);
   EXPECT_TRUE(c.extrinsic.T_imu_lidar.isApprox(Pose::Identity()));
+  // The built-in defaults (used without --config) are the shipped file's values.
+  const Config d;
+  EXPECT_EQ(c.topics.point_cloud, d.topics.point_cloud);
+  EXPECT_EQ(c.topics.imu, d.topics.imu);
+  EXPECT_EQ(c.topics.gps, d.topics.gps);
+  EXPECT_EQ(c.lidar.n_scan, d.lidar.n_scan);
+  EXPECT_EQ(c.lidar.horizon_scan, d.lidar.horizon_scan);
+  EXPECT_EQ(c.lidar.downsample_rate, d.lidar.downsample_rate);
+  EXPECT_DOUBLE_EQ(c.lidar.min_range, d.lidar.min_range);
+  EXPECT_DOUBLE_EQ(c.lidar.max_range, d.lidar.max_range);
+  EXPECT_DOUBLE_EQ(c.lidar.scan_period, d.lidar.scan_period);
+  EXPECT_DOUBLE_EQ(c.imu.acc_noise, d.imu.acc_noise);
+  EXPECT_DOUBLE_EQ(c.imu.gyr_noise, d.imu.gyr_noise);
+  EXPECT_DOUBLE_EQ(c.imu.acc_bias_noise, d.imu.acc_bias_noise);
+  EXPECT_DOUBLE_EQ(c.imu.gyr_bias_noise, d.imu.gyr_bias_noise);
+  EXPECT_DOUBLE_EQ(c.imu.gravity, d.imu.gravity);
+  EXPECT_DOUBLE_EQ(c.imu.rate, d.imu.rate);
+  EXPECT_EQ(c.imu.use_orientation, d.imu.use_orientation);
+  EXPECT_DOUBLE_EQ(c.features.edge_threshold, d.features.edge_threshold);
+  EXPECT_DOUBLE_EQ(c.features.surf_threshold, d.features.surf_threshold);
+  EXPECT_EQ(c.features.edge_min_valid, d.features.edge_min_valid);
+  EXPECT_EQ(c.features.surf_min_valid, d.features.surf_min_valid);
+  EXPECT_DOUBLE_EQ(c.features.odometry_surf_leaf, d.features.odometry_surf_leaf);
+  EXPECT_DOUBLE_EQ(c.features.mapping_corner_leaf, d.features.mapping_corner_leaf);
+  EXPECT_DOUBLE_EQ(c.features.mapping_surf_leaf, d.features.mapping_surf_leaf);
+  EXPECT_DOUBLE_EQ(c.mapping.keyframe_dist, d.mapping.keyframe_dist);
+  EXPECT_DOUBLE_EQ(c.mapping.keyframe_angle, d.mapping.keyframe_angle);
+  EXPECT_DOUBLE_EQ(c.mapping.keyframe_density, d.mapping.keyframe_density);
+  EXPECT_DOUBLE_EQ(c.mapping.search_radius, d.mapping.search_radius);
+  EXPECT_EQ(c.mapping.max_iterations, d.mapping.max_iterations);
+  EXPECT_EQ(c.mapping.window_size, d.mapping.window_size);
+  EXPECT_EQ(c.loop.enable, d.loop.enable);
+  EXPECT_EQ(c.loop.scan_context, d.loop.scan_context);
+  EXPECT_DOUBLE_EQ(c.loop.search_radius, d.loop.search_radius);
+  EXPECT_DOUBLE_EQ(c.loop.time_diff, d.loop.time_diff);
+  EXPECT_DOUBLE_EQ(c.loop.fitness_score, d.loop.fitness_score);
+  EXPECT_EQ(c.gps.enable, d.gps.enable);
+  EXPECT_EQ(c.gps.use_elevation, d.gps.use_elevation);
+  EXPECT_DOUBLE_EQ(c.gps.cov_threshold, d.gps.cov_threshold);
+  EXPECT_DOUBLE_EQ(c.gps.pose_cov_threshold, d.gps.pose_cov_threshold);
+  EXPECT_DOUBLE_EQ(c.output.map_leaf, d.output.map_leaf);
 }
 
 TEST(Config, LioSamExtrinsicMapsOntoTImuLidar) {

@@ -49,6 +49,7 @@ Matrix15d restartCovariance() {
 LidarInertialOdometry::LidarInertialOdometry(const Config& config)
     : config_(config),
       gravity_(imu::gravityVector(config.imu.gravity)),
+      noise_(imu::noiseFromConfig(config.imu)),
       imu_(config.imu),
       window_(WindowParams{config.mapping.window_size, 10}, gravity_, config.extrinsic.T_imu_lidar),
       local_map_(registration::localMapParamsFrom(config)),
@@ -78,7 +79,10 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& sca
     ++counters_.waiting_for_imu;
     return std::nullopt;
   }
-  const imu::InitialState init = imu::initializeState(imu_, scan.stamp, config_.imu, config_.extrinsic);
+  imu::InitializationOptions options;
+  options.use_orientation_yaw = config_.gps.use_imu_heading_initialization;
+  const imu::InitialState init =
+      imu::initializeState(imu_, scan.stamp, config_.imu, config_.extrinsic, options);
   const imu::NavState& x0 = init.state;
   const Trajectory poses = imu::posesBetween(x0, imu_, scan.stamp, scan_end, gravity_);
   const frontend::FrontEndResult fe =
@@ -134,7 +138,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
 
   const double t_end = std::max(fe.scan_end_time, prev.t + 1e-3);
   auto preintegration = std::make_shared<imu::Preintegration>(
-      imu_.samplesCovering(prev.t, t_end), prev.t, t_end, prev.bias, imu::noiseFromConfig(config_.imu));
+      imu_.samplesCovering(prev.t, t_end), prev.t, t_end, prev.bias, noise_);
   const imu::NavState predicted = preintegration->predict(prev, gravity_);
 
   // 2. Scan-to-map registration from the IMU prediction.
@@ -148,7 +152,11 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   if (matched >= matcher_.min_correspondences && reg.iterations > 0 &&
       static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid &&
       static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid) {
-    lidar = LidarMeasurement{reg.T_world_lidar, kLidarInformationScale * reg.information};
+    // Along degenerate directions the registration kept the IMU prediction; its information
+    // there is removed so the factor does not pull the state towards its own prediction.
+    const Matrix6d keep = Matrix6d::Identity() - reg.degeneracy.projector;
+    lidar = LidarMeasurement{reg.T_world_lidar,
+                             kLidarInformationScale * keep.transpose() * reg.information * keep};
     result.degenerate = reg.degeneracy.degenerate();
     if (result.degenerate) {
       ++counters_.degenerate;

@@ -16,6 +16,7 @@
 #include "liosam/core/config.hpp"
 #include "liosam/frontend/front_end.hpp"
 #include "liosam/imu/imu_buffer.hpp"
+#include "liosam/imu/imu_noise.hpp"
 #include "liosam/imu/nav_state.hpp"
 #include "liosam/odometry/keyframe_selector.hpp"
 #include "liosam/odometry/sliding_window.hpp"
@@ -86,6 +87,7 @@ class LidarInertialOdometry {
 
   Config config_;
   Vec3 gravity_;
+  imu::ImuNoise noise_;
   imu::ImuBuffer imu_;
   SlidingWindow window_;
   registration::LocalMap local_map_;

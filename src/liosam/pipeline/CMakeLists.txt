@@ -1,3 +1,7 @@
 liosam_module(pipeline
   SOURCES offline_run.cpp run_outputs.cpp run_summary.cpp
   DEPS liosam_io liosam_output liosam_odometry nlohmann_json::nlohmann_json spdlog::spdlog)
+
+# The whole library under one name, for programs built on liosam.
+add_library(liosam INTERFACE)
+target_link_libraries(liosam INTERFACE liosam_pipeline)
