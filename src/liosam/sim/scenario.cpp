@@ -77,7 +77,7 @@ const std::vector<std::string>& scenarioNames() {
 }
 
 Scenario makeScenario(const ScenarioOptions& opt) {
-  Design d = designScenario(opt.name);
+  Design d = designScenario(opt.name, opt.scale);
   if (!(opt.duration >= 0.0)) throw std::invalid_argument("scenario: duration must be >= 0");
   if (opt.imu_rate < 50.0 || opt.imu_rate > 2000.0)
     throw std::invalid_argument("scenario: imu_rate must be in [50, 2000] Hz");

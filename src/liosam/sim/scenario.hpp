@@ -29,6 +29,8 @@ namespace liosam::sim {
 struct ScenarioOptions {
   std::string name = "walking";
   double duration = 0.0;      // s of recording; 0 = the scenario's full length
+  double scale = 1.0;         // (0, 1]: shrinks the path keeping its shape (a short loop
+                              // still returns to its start), unlike duration, which cuts it
   std::uint64_t seed = 1;     // world layout and all sensor noise
   int lidar_beams = 16;       // 16, 32, 64 or 128
   bool ouster = false;        // Ouster-style lidar (t in ns, ring-major points)

@@ -42,7 +42,8 @@ struct Design {
   Pose T_platform_lidar = Pose::Identity();
 };
 
-/// Throws std::invalid_argument for an unknown name.
-Design designScenario(const std::string& name);
+/// `scale` in (0, 1] shrinks the path (and the rotation scenario's length) keeping its shape.
+/// Throws std::invalid_argument for an unknown name or a bad scale.
+Design designScenario(const std::string& name, double scale = 1.0);
 
 }  // namespace liosam::sim

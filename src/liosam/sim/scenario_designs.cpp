@@ -14,6 +14,12 @@ Mat3 rotZ(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatri
 Mat3 rotY(double a) { return Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix(); }
 Mat3 rotX(double a) { return Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix(); }
 
+// Waypoints scaled about the origin (short versions of a scenario keep its shape).
+std::vector<Vec2> scaled(std::vector<Vec2> v, double k) {
+  for (Vec2& p : v) p *= k;
+  return v;
+}
+
 Pose makePose(const Mat3& R, const Vec3& t) {
   Pose T = Pose::Identity();
   T.linear() = R;
@@ -61,12 +67,12 @@ void carRig(Design& d) {
   }
 }
 
-Design rotation() {
+Design rotation(double k) {
   Design d;
   d.description = "handheld, standing, aggressive rotations";
   handheldRig(d);
   d.gait = false;
-  d.hold_duration = 55.0;
+  d.hold_duration = 55.0 * k;
   d.terrain.hill_amplitude = 0.3;
   d.world = WorldParams{};
   d.world.clearance = 4.0;
@@ -85,7 +91,7 @@ Design rotation() {
   return d;
 }
 
-Design walking() {
+Design walking(double k) {
   Design d;
   d.description = "handheld fast walk with sharp turns";
   handheldRig(d);
@@ -96,8 +102,9 @@ Design walking() {
   d.world.poles = 40;
   d.world.trees = 60;
   d.world.cars = 10;
-  d.path = Path::polyline({{0, 0}, {80, 0}, {80, 60}, {20, 60}, {20, 110}, {130, 110}, {130, 30},
-                           {200, 30}, {200, 140}, {90, 140}, {90, 180}, {150, 180}},
+  d.path = Path::polyline(scaled({{0, 0}, {80, 0}, {80, 60}, {20, 60}, {20, 110}, {130, 110},
+                                  {130, 30}, {200, 30}, {200, 140}, {90, 140}, {90, 180}, {150, 180}},
+                                 k),
                           1.5, {1.5}, false);
   d.speed_accel = 0.8;
   d.lateral_accel = 1.5;
@@ -109,7 +116,7 @@ Design walking() {
   return d;
 }
 
-Design campus() {
+Design campus(double k) {
   Design d;
   d.description = "handheld walk among buildings, back to the start";
   handheldRig(d);
@@ -121,8 +128,9 @@ Design campus() {
   d.world.poles = 35;
   d.world.trees = 70;
   d.world.cars = 15;
-  d.path = Path::polyline({{0, 0}, {220, 0}, {220, -130}, {350, -130}, {350, -330}, {130, -330},
-                           {130, -210}, {0, -210}},
+  d.path = Path::polyline(scaled({{0, 0}, {220, 0}, {220, -130}, {350, -130}, {350, -330},
+                                  {130, -330}, {130, -210}, {0, -210}},
+                                 k),
                           2.0, {1.45}, true);
   d.speed_accel = 0.8;
   d.waves[3] = {{15 * kDeg, 0.12, 0.0, 0, 1e300, 2.0}, {8 * kDeg, 0.5, 1.0, 0, 1e300, 2.0}};
@@ -131,7 +139,7 @@ Design campus() {
   return d;
 }
 
-Design park() {
+Design park(double k) {
   Design d;
   d.description = "UGV on a trail through dense trees, vibration, hills, loop";
   ugvRig(d);
@@ -156,9 +164,9 @@ Design park() {
   }
   double perimeter = 0.0;
   for (int i = 0; i < n; ++i) perimeter += (v[(i + 1) % n] - v[i]).norm();
-  const double k = 2900.0 / perimeter;
+  const double f = 2900.0 * k / perimeter;
   const Vec2 first = v[0];
-  for (Vec2& p : v) p = k * (p - first);  // first vertex at the origin
+  for (Vec2& p : v) p = f * (p - first);  // first vertex at the origin
   d.path = Path::polyline(v, 4.0, {1.2}, true);
   d.speed_accel = 0.5;
   d.lateral_accel = 0.8;
@@ -167,7 +175,7 @@ Design park() {
   return d;
 }
 
-Design drive() {
+Design drive(double k) {
   Design d;
   d.description = "car over hills, figure-eight and loop";
   carRig(d);
@@ -180,8 +188,9 @@ Design drive() {
   d.world.poles = 40;
   d.world.trees = 30;
   d.world.cars = 30;
-  d.path = Path::polyline({{0, 0}, {300, 200}, {300, 0}, {0, 200}, {0, 0}, {-250, 0},
-                           {-250, -180}, {0, -180}},
+  d.path = Path::polyline(scaled({{0, 0}, {300, 200}, {300, 0}, {0, 200}, {0, 0}, {-250, 0},
+                                  {-250, -180}, {0, -180}},
+                                 k),
                           20.0, {15.0, 11.0, 15.0, 11.0, 12.0, 11.0, 12.0, 11.0}, true);
   d.speed_accel = 2.0;
   d.lateral_accel = 3.0;
@@ -190,7 +199,7 @@ Design drive() {
   return d;
 }
 
-Design corridor() {
+Design corridor(double k) {
   Design d;
   d.description = "UGV through a 150 m featureless corridor";
   ugvRig(d);
@@ -202,24 +211,26 @@ Design corridor() {
   d.world.trees = 40;
   d.world.cars = 5;
   CorridorSpec c;
-  c.start = Vec2(40.0, 0.0);
+  c.start = Vec2(40.0 * k, 0.0);
   c.heading = 0.0;
-  c.length = 150.0;
+  c.length = 150.0 * k;
   d.world.corridor = c;
-  d.path = Path::polyline({{0, 0}, {230, 0}, {245, 12}}, 5.0, {1.5}, false);
+  d.path = Path::polyline(scaled({{0, 0}, {230, 0}, {245, 12}}, k), 5.0, {1.5}, false);
   d.speed_accel = 0.5;
   return d;
 }
 
 }  // namespace
 
-Design designScenario(const std::string& name) {
-  if (name == "rotation") return rotation();
-  if (name == "walking") return walking();
-  if (name == "campus") return campus();
-  if (name == "park") return park();
-  if (name == "drive") return drive();
-  if (name == "corridor") return corridor();
+Design designScenario(const std::string& name, double scale) {
+  if (!(scale > 0.0 && scale <= 1.0))
+    throw std::invalid_argument("scenario: scale must be in (0, 1]");
+  if (name == "rotation") return rotation(scale);
+  if (name == "walking") return walking(scale);
+  if (name == "campus") return campus(scale);
+  if (name == "park") return park(scale);
+  if (name == "drive") return drive(scale);
+  if (name == "corridor") return corridor(scale);
   throw std::invalid_argument("unknown scenario '" + name +
                               "' (rotation, walking, campus, park, drive, corridor)");
 }

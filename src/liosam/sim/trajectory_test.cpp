@@ -128,6 +128,21 @@ TEST(Scenario, LoopScenariosReturnToTheStart) {
   }
 }
 
+TEST(Scenario, ScaledLoopsStillReturnToTheStart) {
+  for (const char* name : {"campus", "park", "drive"}) {
+    ScenarioOptions full = shortOptions(name, 0.0), small = full;
+    small.scale = 0.1;
+    const Scenario a = makeScenario(full), b = makeScenario(small);
+    const Vec3 p0 = b.trajectory.position(b.start_time), p1 = b.trajectory.position(b.end_time);
+    EXPECT_LT((p0 - p1).head<2>().norm(), 0.5) << name;
+    EXPECT_LT(b.path_length, 0.11 * a.path_length) << name;
+    EXPECT_GT(b.path_length, 0.07 * a.path_length) << name;
+  }
+  ScenarioOptions bad = shortOptions("walking", 0.0);
+  bad.scale = 0.0;
+  EXPECT_THROW(makeScenario(bad), std::invalid_argument);
+}
+
 TEST(Scenario, UnknownNameThrows) {
   ScenarioOptions o;
   o.name = "moon";
