@@ -1,5 +1,5 @@
 liosam_module(pipeline
-  SOURCES offline_run.cpp run_outputs.cpp run_summary.cpp
+  SOURCES lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
   DEPS liosam_io liosam_output liosam_odometry nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The whole library under one name, for programs built on liosam.

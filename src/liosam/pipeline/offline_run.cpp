@@ -6,9 +6,9 @@
 #include <spdlog/spdlog.h>
 
 #include "liosam/io/bag_reader.hpp"
-#include "liosam/odometry/lidar_inertial_odometry.hpp"
 #include "liosam/output/progress_bar.hpp"
 #include "liosam/output/resource_usage.hpp"
+#include "liosam/pipeline/lio_sam_system.hpp"
 #include "liosam/pipeline/run_outputs.hpp"
 #include "liosam/pipeline/run_summary.hpp"
 
@@ -20,7 +20,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   std::vector<std::string> topics = {config.topics.point_cloud, config.topics.imu};
   reader.selectTopics(topics);
   RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
-  odometry::LidarInertialOdometry lio(config);
+  LioSamSystem lio(config);
   RunStatistics stats;
 
   const double bag_start = reader.startTime();
