@@ -68,6 +68,7 @@ BENCHMARK(BM_RegisterScan)
     ->Args({50, 50, 1})
     ->Args({500, 500, 0})
     ->Args({500, 500, 1})
+    ->UseRealTime()  // CPU time would count the calling thread only
     ->Unit(benchmark::kMillisecond);
 
 /// One association pass (knn + line/plane fits for every feature). Arg: parallel (0/1).
@@ -80,7 +81,7 @@ void BM_FindCorrespondences(benchmark::State& state) {
         findCorrespondences(f.map, f.features.edges, f.features.planes, f.truth, params));
   }
 }
-BENCHMARK(BM_FindCorrespondences)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FindCorrespondences)->Arg(0)->Arg(1)->UseRealTime()->Unit(benchmark::kMicrosecond);
 
 /// Adding a keyframe (LIO-SAM-density features) to a full 25-keyframe map, which also drops
 /// the oldest one: the per-keyframe cost of the sliding window. Keyframes cycle through 26

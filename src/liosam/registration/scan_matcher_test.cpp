@@ -89,6 +89,29 @@ TEST_F(StreetRegistration, TooFewCorrespondencesKeepsTheGuess) {
   EXPECT_EQ(r.information, Matrix6d::Zero());
 }
 
+TEST_F(StreetRegistration, LoopClosureMapFromGivenKeyframes) {
+  // A temporary unbounded map from the +-12 neighbours of a candidate keyframe (here 12),
+  // built with rebuild(), registers a revisit scan with the same matcher.
+  std::vector<KeyframeFeatures> neighbours;
+  for (int id = 0; id <= 24; ++id) {
+    const Pose T = test_scene::poseAlong(id);
+    const test_scene::Features f = test_scene::scan(*scene_, T, 1000u + id);
+    neighbours.push_back({id, transformCloud(f.edges, T), transformCloud(f.planes, T)});
+  }
+  LocalMapParams params;
+  params.max_keyframes = 0;
+  LocalMap loop_map(params);
+  loop_map.rebuild(neighbours);
+  EXPECT_EQ(loop_map.keyframeIds().size(), 25u);
+  const Pose revisit = test_scene::poseAlong(12.6);
+  const test_scene::Features scan = test_scene::scan(*scene_, revisit, 4242);
+  const RegistrationResult r = registerScan(loop_map, scan.edges, scan.planes,
+                                            test_scene::perturb(revisit, 0.4, 3.0 * kDeg));
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT((r.T_world_lidar.translation() - revisit.translation()).norm(), 0.01);
+  EXPECT_LT(rotationError(r.T_world_lidar, revisit), 0.05 * kDeg);
+}
+
 TEST(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
   const test_scene::Scene scene = test_scene::corridor();
   const LocalMap map = test_scene::mapAlong(scene, 0.0, 25);

@@ -3,7 +3,6 @@
 // [i s, (i+1) s) x [j s, (j+1) s) x [k s, (k+1) s). Anchoring the grid at the world origin
 // (not at a cloud's bounding box as PCL's VoxelGrid does) makes voxels of different clouds
 // line up, which the incremental map relies on.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -13,11 +12,16 @@ namespace liosam::registration {
 
 using VoxelKey = Eigen::Vector3i;
 
+/// floor(v) as an int, for |v| < 2^31 (without a libm call on plain x86-64).
+inline int floorToInt(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < static_cast<double>(i) ? 1 : 0);
+}
+
 /// Voxel holding the point (x, y, z) for a grid of size `inverse_size`^-1.
 inline VoxelKey voxelKeyOf(double x, double y, double z, double inverse_size) {
-  return VoxelKey(static_cast<int>(std::floor(x * inverse_size)),
-                  static_cast<int>(std::floor(y * inverse_size)),
-                  static_cast<int>(std::floor(z * inverse_size)));
+  return VoxelKey(floorToInt(x * inverse_size), floorToInt(y * inverse_size),
+                  floorToInt(z * inverse_size));
 }
 
 /// Spatial hash of Teschner et al. (2003), as KISS-ICP uses it.

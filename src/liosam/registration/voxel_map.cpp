@@ -11,7 +11,8 @@ namespace {
 /// floor(a / b) for b > 0.
 int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; }
 
-/// Margin added to the scanned box so a centroid rounded onto a leaf border is still found.
+/// Relative margin added to the scanned box so that a float centroid rounded across a leaf
+/// border (relative error 6e-8) and the cell grid's own rounding are still covered.
 constexpr double kBorderMargin = 1e-6;
 
 /// Fixed-point unit of the leaf sums: 2^-20 m (exact scaling in binary floating point).
@@ -182,27 +183,29 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   if (k <= 0 || k > Neighbors::kCapacity) {
     throw std::invalid_argument("VoxelMap::knn: k must be in [1, Neighbors::kCapacity]");
   }
-  // Cells overlapping the search ball, the query's own first, then by distance of their box
-  // (per-axis distances, squared); a cell farther than the current k-th neighbour cannot
-  // improve the result, nor can any after it.
+  // Cells overlapping the search ball, by distance of their box (per-axis distances,
+  // squared; the query's own cell is at 0); a cell farther than the current k-th neighbour
+  // cannot improve the result, nor can any after it, so they are not even looked up.
   const double r2 = search_radius_ * search_radius_;
-  const double inverse_leaf = 1.0 / leaf_;
-  const double reach = search_radius_ + kBorderMargin;
-  const VoxelKey lo = cellOf(voxelKeyOf(query.x() - reach, query.y() - reach,
-                                        query.z() - reach, inverse_leaf));
-  const VoxelKey hi = cellOf(voxelKeyOf(query.x() + reach, query.y() + reach,
-                                        query.z() + reach, inverse_leaf));
+  // Map points are float centroids and may lie a rounding error outside their leaf.
+  const double margin = kBorderMargin * (1.0 + query.cwiseAbs().maxCoeff());
+  const double reach = search_radius_ + margin;
+  const double inverse_cell = 1.0 / cell_size_;
+  const VoxelKey lo = voxelKeyOf(query.x() - reach, query.y() - reach, query.z() - reach,
+                                 inverse_cell);
+  const VoxelKey hi = voxelKeyOf(query.x() + reach, query.y() + reach, query.z() + reach,
+                                 inverse_cell);
   constexpr int kMaxSpan = 4;  // cells are at least the radius wide
   double axis_d2[3][kMaxSpan];
   for (int a = 0; a < 3; ++a) {
     for (int c = lo(a); c <= hi(a) && c - lo(a) < kMaxSpan; ++c) {
-      const double below = c * cell_size_ - kBorderMargin - query(a);
-      const double above = query(a) - (c + 1) * cell_size_ - kBorderMargin;
+      const double below = c * cell_size_ - margin - query(a);
+      const double above = query(a) - (c + 1) * cell_size_ - margin;
       const double d = std::max({below, above, 0.0});
       axis_d2[a][c - lo(a)] = d * d;
     }
   }
-  std::array<std::pair<double, std::int32_t>, kMaxSpan * kMaxSpan * kMaxSpan> cells;
+  std::array<std::pair<double, VoxelKey>, kMaxSpan * kMaxSpan * kMaxSpan> cells;
   int cell_count = 0;
   for (int x = lo.x(); x <= hi.x() && x - lo.x() < kMaxSpan; ++x) {
     for (int y = lo.y(); y <= hi.y() && y - lo.y() < kMaxSpan; ++y) {
@@ -210,14 +213,12 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
       for (int z = lo.z(); z <= hi.z() && z - lo.z() < kMaxSpan; ++z) {
         const double d2 = dxy + axis_d2[2][z - lo.z()];
         if (d2 > r2) continue;
-        const std::int32_t index = cell_index_.find(VoxelKey(x, y, z));
-        if (index == VoxelHashTable::kAbsent) continue;
         int i = cell_count++;
         while (i > 0 && cells[i - 1].first > d2) {
           cells[i] = cells[i - 1];
           --i;
         }
-        cells[i] = {d2, index};
+        cells[i] = {d2, VoxelKey(x, y, z)};
       }
     }
   }
@@ -225,7 +226,9 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   best.k = k;
   for (int c = 0; c < cell_count; ++c) {
     if (best.full() && cells[c].first > best.worst()) break;
-    for (const Eigen::Vector3f& pf : cells_[cells[c].second].points) {
+    const std::int32_t index = cell_index_.find(cells[c].second);
+    if (index == VoxelHashTable::kAbsent) continue;
+    for (const Eigen::Vector3f& pf : cells_[index].points) {
       const double d2 = squaredDistance(pf, query);
       if (d2 <= r2) best.offer({d2, &pf});
     }
