@@ -20,17 +20,23 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-void checkConfig(const LidarConfig& lidar, double stamp) {
+constexpr int kMaxRings = 1024;
+constexpr int kMaxColumns = 65536;
+
+void checkInputs(const LidarConfig& lidar, const Pose& T_imu_lidar, double stamp) {
   const auto fail = [&](const std::string& what) {
     throw std::invalid_argument("front end, scan at t=" + std::to_string(stamp) + ": " + what);
   };
-  if (lidar.n_scan < 1) fail("N_SCAN must be >= 1");
-  if (lidar.horizon_scan < 1) fail("Horizon_SCAN must be >= 1");
+  if (lidar.n_scan < 1 || lidar.n_scan > kMaxRings) fail("N_SCAN must be in [1, 1024]");
+  if (lidar.horizon_scan < 1 || lidar.horizon_scan > kMaxColumns) {
+    fail("Horizon_SCAN must be in [1, 65536]");
+  }
   if (lidar.downsample_rate < 1) fail("downsampleRate must be >= 1");
   if (!(lidar.scan_period > 0.0)) fail("scan period must be > 0");
   if (!(lidar.min_range >= 0.0 && lidar.max_range > lidar.min_range)) {
     fail("need 0 <= lidarMinRange < lidarMaxRange");
   }
+  if (!T_imu_lidar.matrix().allFinite()) fail("the IMU-lidar extrinsic is not finite");
 }
 
 std::vector<ProjectedPoint> pointsInRange(const std::vector<LidarPoint>& points,
@@ -76,7 +82,7 @@ FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
                            const Pose& T_imu_lidar, const Config& config,
                            const std::optional<ConstantVelocity>& fallback) {
   const LidarConfig& lidar = config.lidar;
-  checkConfig(lidar, scan.stamp);
+  checkInputs(lidar, T_imu_lidar, scan.stamp);
   FrontEndResult result;
   FrontEndStats& stats = result.stats;
   stats.input_points = scan.points.size();

@@ -66,7 +66,9 @@ inline constexpr double kMaxTrajectoryExtrapolation = 0.005;
 
 /// `imu_poses` are T_world_imu covering the scan (may be empty); `fallback` is the body
 /// twist from the previous two scan poses (see constantVelocityFromPoses). Throws
-/// std::invalid_argument, naming the scan time, for an unusable LidarConfig.
+/// std::invalid_argument, naming the scan time, for an unusable LidarConfig (N_SCAN outside
+/// [1, 1024], Horizon_SCAN outside [1, 65536], downsampleRate < 1, scan period <= 0, bad
+/// range limits) or a non-finite extrinsic. Bad points are dropped and counted.
 FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
                            const Pose& T_imu_lidar, const Config& config,
                            const std::optional<ConstantVelocity>& fallback);

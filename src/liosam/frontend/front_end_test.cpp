@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,31 @@ TEST(ProcessScan, RejectsAnUnusableConfigNamingTheScanTime) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("t=12.5"), std::string::npos) << e.what();
   }
+  Pose broken = kImuLidar;
+  broken.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(processScan(scan, {}, broken, Config{}, std::nullopt), std::invalid_argument);
+}
+
+TEST(ProcessScan, CloudsWithoutBeamStructureTakeTheRingFreePath) {
+  LidarScan scan;
+  scan.stamp = kStamp;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> azimuth(-M_PI, M_PI), elevation(-0.4, 0.2);
+  for (int i = 0; i < 20000; ++i) {
+    const double az = azimuth(rng), el = elevation(rng);
+    const Vec3 dir(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const auto range = test::raycast(test::Room{}, Vec3::Zero(), dir);
+    LidarPoint p;
+    p.x = static_cast<float>(*range * dir.x());
+    p.y = static_cast<float>(*range * dir.y());
+    p.z = static_cast<float>(*range * dir.z());
+    scan.points.push_back(p);
+  }
+  const FrontEndResult r = processScan(scan, {}, Pose::Identity(), Config{}, std::nullopt);
+  EXPECT_TRUE(r.stats.rings_inferred && r.stats.times_inferred);
+  EXPECT_TRUE(r.stats.ring_free_features);
+  EXPECT_GT(r.features.planes.size(), 50u);
+  EXPECT_LT(medianDistance(r.features.planes, Pose::Identity()), 0.01);
 }
 
 TEST(ProcessScan, LivoxCloudsTakeTheRingFreePath) {

@@ -51,7 +51,7 @@ RingInference inferRings(std::vector<LidarPoint>& points, const LidarConfig& lid
   RingInference result;
   std::optional<BeamTable> table = beamTableFromElevations(std::move(sample), lidar.n_scan);
   result.source = RingInference::Source::ScanData;
-  if (!table || static_cast<int>(table->elevations.size()) < lidar.n_scan) {
+  if (table && static_cast<int>(table->elevations.size()) < lidar.n_scan) {
     if (auto known = knownBeamTable(lidar.type, lidar.n_scan)) {
       table = std::move(known);
       result.source = RingInference::Source::SensorTable;

@@ -2,8 +2,10 @@
 // Fills in the `ring` and `time` fields of clouds that arrive without them.
 //
 // Rings: from the elevation angle and a beam table (see beam_table.hpp; ring 0 = lowest
-// beam). The table is derived from the scan itself; when the scan does not show all
-// n_scan beams and the sensor's layout is known (VLP-16), the published table is used.
+// beam). The table is derived from the scan itself; when the scan shows fewer than n_scan
+// beams and the sensor's layout is known (VLP-16), the published table is used. A scan
+// with no beam structure at all gets no rings (the front end then uses ring-free
+// features), whatever the configured sensor.
 //
 // Times (seconds after the scan stamp, which is taken to be the start of the sweep): from
 // the azimuth a = atan2(y, x) and the spin. If the points of every ring are in firing
@@ -29,7 +31,7 @@ struct RingInference {
 };
 
 /// Writes `ring` of every point (points with non-finite coordinates get -1). Source::None
-/// (all rings -1) when the scan shows no beam structure and no sensor table applies.
+/// (all rings -1) when the scan shows no beam structure.
 RingInference inferRings(std::vector<LidarPoint>& points, const LidarConfig& lidar);
 
 struct TimeInference {
