@@ -31,6 +31,8 @@ double scanEndTime(const LidarScan& scan, double scan_period) {
 /// strongly correlated (same surfaces, same calibration), so it is scaled down to the
 /// accuracy scan-to-map matching really reaches.
 constexpr double kLidarInformationScale = 0.01;
+/// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
+constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
 constexpr double kMaxJump = 2.0;
 /// IMU history kept behind the newest state (s), and needed before the first scan.
@@ -54,6 +56,7 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
       window_(WindowParams{config.mapping.window_size, 10}, gravity_, config.extrinsic.T_imu_lidar),
       local_map_(registration::localMapParamsFrom(config)),
       matcher_(registration::matcherParamsFrom(config)) {
+  matcher_.degeneracy_threshold = 0.0;  // soft handling of degeneracy, see processScan
   selector_.distance = config.mapping.keyframe_dist;
   selector_.angle = config.mapping.keyframe_angle;
 }
@@ -152,16 +155,19 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   if (matched >= matcher_.min_correspondences && reg.iterations > 0 &&
       static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid &&
       static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid) {
-    // Along degenerate directions the registration kept the IMU prediction; its information
-    // there is removed so the factor does not pull the state towards its own prediction.
-    const Matrix6d keep = Matrix6d::Identity() - reg.degeneracy.projector;
-    lidar = LidarMeasurement{reg.T_world_lidar,
-                             kLidarInformationScale * keep.transpose() * reg.information * keep};
-    result.degenerate = reg.degeneracy.degenerate();
+    lidar = LidarMeasurement{reg.T_world_lidar, kLidarInformationScale * reg.information};
+    // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
+    // counted. The estimator weighs every direction by the registration's information, so
+    // along weak directions the IMU prediction dominates by itself; projecting the
+    // registration's update away there (LIO-SAM) would turn the prediction into a
+    // pseudo-measurement of itself, which measured worse on the simulator's degenerate starts.
+    const registration::Degeneracy weak = registration::analyzeDegeneracy(
+        reg.information * (matcher_.point_sigma * matcher_.point_sigma), kDegeneracyThreshold);
+    result.degenerate = weak.degenerate();
     if (result.degenerate) {
       ++counters_.degenerate;
       spdlog::debug("t={:.3f}: degenerate scan ({} weak directions), the IMU carries them",
-                    scan.stamp, reg.degeneracy.count);
+                    scan.stamp, weak.count);
     }
   } else {
     ++counters_.imu_only;

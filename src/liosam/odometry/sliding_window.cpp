@@ -63,7 +63,7 @@ SolveReport SlidingWindow::solve() {
     }
   }
   ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = params_.max_iterations;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;

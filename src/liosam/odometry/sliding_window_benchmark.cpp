@@ -23,15 +23,18 @@ void BM_SlidingWindowStep(benchmark::State& state) {
   };
   window.reset(motion.state(0.0), Matrix15d(sigma.cwiseAbs2().asDiagonal()), lidarAt(0.0));
   double t = 0.0;
+  double iterations = 0.0;
   for (auto _ : state) {
     const double t1 = t + 0.1;
     const imu::NavState prev = window.newest();
     auto pre = std::make_shared<imu::Preintegration>(motion.samples(t - 0.01, t1 + 0.01, 200.0, bias),
                                                      t, t1, prev.bias, imu::ImuNoise{});
     window.add(pre->predict(prev, g), pre, lidarAt(t1));
-    benchmark::DoNotOptimize(window.solve());
+    const SolveReport report = window.solve();
+    iterations += report.iterations;
     t = t1;
   }
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_SlidingWindowStep)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kMillisecond);
 

@@ -5,3 +5,8 @@ liosam_module(pipeline
 # The whole library under one name, for programs built on liosam.
 add_library(liosam INTERFACE)
 target_link_libraries(liosam INTERFACE liosam_pipeline)
+
+liosam_test(pipeline_test
+  SOURCES offline_run_test.cpp
+  DEPS liosam_pipeline liosam_sim liosam_eval
+  TIMEOUT 600)
