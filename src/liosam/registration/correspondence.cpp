@@ -70,6 +70,11 @@ Associator::Associator(const LocalMap& map, const PointCloud& edges_lidar,
   if (params.neighbors < 3 || params.neighbors > NeighborCache::kMaxNeighbors) {
     throw std::invalid_argument("Associator: neighbors must be in [3, kMaxNeighbors]");
   }
+  const double r = params.max_neighbor_distance;
+  if (!(r > 0.0) || r > map.edges().searchRadius() || r > map.planes().searchRadius()) {
+    throw std::invalid_argument(
+        "Associator: max_neighbor_distance must be in (0, map search radius]");
+  }
 }
 
 Correspondences Associator::associate(const Eigen::Isometry3d& T_world_lidar) {
@@ -86,8 +91,9 @@ Correspondences Associator::associate(const Eigen::Isometry3d& T_world_lidar) {
       const Eigen::Vector3d p = T_world_lidar * point_lidar;
       NeighborCache::Points points;
       bool searched = false, changed = false;
-      const bool enough = st.neighbors.nearest(edge ? map_.edges() : map_.planes(), p,
-                                               params_.neighbors, &points, &searched, &changed);
+      const bool enough =
+          st.neighbors.nearest(edge ? map_.edges() : map_.planes(), p, params_.neighbors,
+                               params_.max_neighbor_distance, &points, &searched, &changed);
       local_searches += searched ? 1 : 0;
       if (!enough) {
         st.fitted = false;

@@ -4,7 +4,7 @@
 //    scatter is line-like (largest eigenvalue > edge_eigen_ratio x the middle one);
 //  - a planar point is matched to the plane fitted (PCA) through its 5 nearest planar-map
 //    points, unless one of them lies more than plane_max_deviation off that plane.
-// All 5 neighbours lie within the map's search radius (1 m by default, LIO-SAM's test).
+// All 5 neighbours lie within max_neighbor_distance (1 m, LIO-SAM's test on the 5th).
 //
 // Residuals (metres, world frame), for p = T_world_lidar * point_lidar:
 //   line:  r = u x (p - a)   (3-vector, |r| = distance to the line; same normal equations
@@ -47,6 +47,8 @@ struct Correspondences {
 
 struct AssociationParams {
   int neighbors = 5;                 // LIO-SAM: 5
+  double max_neighbor_distance = 1.0;  // m, all neighbours this near (LIO-SAM: 1 m);
+                                       // at most the map's search radius
   double edge_eigen_ratio = 3.0;     // lambda1 > ratio * lambda2
   double plane_max_deviation = 0.2;  // m
   double kernel_scale = 0.1;         // m, Cauchy scale
@@ -63,7 +65,8 @@ struct AssociationParams {
 class Associator {
  public:
   /// `map` and the clouds must outlive the Associator. Throws std::invalid_argument unless
-  /// 3 <= params.neighbors <= NeighborCache::kMaxNeighbors.
+  /// 3 <= params.neighbors <= NeighborCache::kMaxNeighbors and max_neighbor_distance is
+  /// positive and at most the search radius of both maps.
   Associator(const LocalMap& map, const PointCloud& edges_lidar, const PointCloud& planes_lidar,
              const AssociationParams& params = {});
 

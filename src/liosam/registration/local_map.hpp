@@ -19,7 +19,7 @@ namespace liosam::registration {
 struct LocalMapParams {
   double edge_leaf = 0.2;      // m (FeatureConfig::mapping_corner_leaf)
   double plane_leaf = 0.4;     // m (FeatureConfig::mapping_surf_leaf)
-  double search_radius = 1.0;  // m, knn is exact within it (LIO-SAM's 5th-neighbour test)
+  double search_radius = 1.0;  // m, knn is exact within it (>= max_neighbor_distance)
   int max_keyframes = 25;      // MappingConfig::sub_keyframes; 0 = no limit
 };
 

@@ -38,8 +38,9 @@ inline double planeResidual(const PlaneCorrespondence& c, const Eigen::Matrix3d&
                             Matrix16d* J) {
   const Eigen::Vector3d p_world = R * p_body + t;
   if (J != nullptr) {
+    // -n^T R hat(p) = (p x R^T n)^T
     J->leftCols<3>() = c.normal.transpose();
-    J->rightCols<3>() = -(c.normal.transpose() * R) * so3::hat(p_body);
+    J->rightCols<3>() = p_body.cross(R.transpose() * c.normal).transpose();
   }
   return c.normal.dot(p_world) + c.offset;
 }

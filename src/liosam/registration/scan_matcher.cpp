@@ -13,29 +13,44 @@ MatcherParams matcherParamsFrom(const Config& config) {
   return params;
 }
 
+namespace {
+
+/// Upper triangle of H += w * row^T row.
+inline void addOuter(const Matrix16d& row, double w, Matrix6d* H) {
+  for (int j = 0; j < 6; ++j) {
+    const double wj = w * row(j);
+    for (int i = 0; i <= j; ++i) (*H)(i, j) += wj * row(i);
+  }
+}
+
+}  // namespace
+
 NormalEquations buildNormalEquations(const Correspondences& correspondences,
-                                     const Pose& T_world_lidar) {
+                                     const Pose& T_world_lidar, bool with_unweighted) {
   const Eigen::Matrix3d R = T_world_lidar.linear();
   const Eigen::Vector3d t = T_world_lidar.translation();
   NormalEquations ne;
   Matrix36d J3;
   for (const LineCorrespondence& c : correspondences.lines) {
     const Eigen::Vector3d r = lineResidual(c, R, t, c.point_lidar, &J3);
-    const Matrix6d JtJ = J3.transpose() * J3;
-    ne.H.noalias() += c.weight * JtJ;
-    ne.H_unweighted += JtJ;
-    ne.g.noalias() += c.weight * J3.transpose() * r;
+    for (int k = 0; k < 3; ++k) {
+      const Matrix16d row = J3.row(k);
+      addOuter(row, c.weight, &ne.H);
+      if (with_unweighted) addOuter(row, 1.0, &ne.H_unweighted);
+      ne.g.noalias() += (c.weight * r(k)) * row.transpose();
+    }
     ne.squared_residuals += r.squaredNorm();
   }
   Matrix16d J1;
   for (const PlaneCorrespondence& c : correspondences.planes) {
     const double r = planeResidual(c, R, t, c.point_lidar, &J1);
-    const Matrix6d JtJ = J1.transpose() * J1;
-    ne.H.noalias() += c.weight * JtJ;
-    ne.H_unweighted += JtJ;
+    addOuter(J1, c.weight, &ne.H);
+    if (with_unweighted) addOuter(J1, 1.0, &ne.H_unweighted);
     ne.g.noalias() += (c.weight * r) * J1.transpose();
     ne.squared_residuals += r * r;
   }
+  ne.H = ne.H.selfadjointView<Eigen::Upper>();
+  ne.H_unweighted = ne.H_unweighted.selfadjointView<Eigen::Upper>();
   return ne;
 }
 
@@ -59,7 +74,8 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
     Correspondences current = associator.associate(result.T_world_lidar);
     if (current.size() < params.min_correspondences) break;
     correspondences = std::move(current);
-    const NormalEquations ne = buildNormalEquations(correspondences, result.T_world_lidar);
+    const NormalEquations ne =
+        buildNormalEquations(correspondences, result.T_world_lidar, iteration == 0);
     if (iteration == 0) {
       result.degeneracy = analyzeDegeneracy(ne.H_unweighted, params.degeneracy_threshold);
       keep -= result.degeneracy.projector;
@@ -75,7 +91,8 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
   }
   result.map_searches = associator.searches();
   if (correspondences.size() == 0) return result;
-  const NormalEquations at_solution = buildNormalEquations(correspondences, result.T_world_lidar);
+  const NormalEquations at_solution =
+      buildNormalEquations(correspondences, result.T_world_lidar, false);
   result.information = at_solution.H / (params.point_sigma * params.point_sigma);
   result.edge_correspondences = static_cast<int>(correspondences.lines.size());
   result.plane_correspondences = static_cast<int>(correspondences.planes.size());

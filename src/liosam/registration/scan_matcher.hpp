@@ -56,12 +56,12 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
 /// H, g and the sum of squared residuals of correspondences at pose T_world_lidar.
 struct NormalEquations {
   Matrix6d H = Matrix6d::Zero();             // sum w J^T J
-  Matrix6d H_unweighted = Matrix6d::Zero();  // sum J^T J, for the degeneracy test
+  Matrix6d H_unweighted = Matrix6d::Zero();  // sum J^T J (degeneracy test), if asked for
   Vector6d g = Vector6d::Zero();
   double squared_residuals = 0.0;  // unweighted
 };
 NormalEquations buildNormalEquations(const Correspondences& correspondences,
-                                     const Pose& T_world_lidar);
+                                     const Pose& T_world_lidar, bool with_unweighted);
 
 /// (t + dp, R Exp(dtheta)) for tangent [dp, dtheta].
 Pose applyIncrement(const Pose& T, const Vector6d& increment);

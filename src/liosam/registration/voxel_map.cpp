@@ -183,9 +183,8 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   if (k <= 0 || k > Neighbors::kCapacity) {
     throw std::invalid_argument("VoxelMap::knn: k must be in [1, Neighbors::kCapacity]");
   }
-  // Cells overlapping the search ball, by distance of their box (per-axis distances,
-  // squared; the query's own cell is at 0); a cell farther than the current k-th neighbour
-  // cannot improve the result, nor can any after it, so they are not even looked up.
+  // Only cells overlapping the search ball and nearer than the current k-th neighbour can
+  // improve the result (box distances from per-axis distances); others are not looked up.
   const double r2 = search_radius_ * search_radius_;
   // Map points are float centroids and may lie a rounding error outside their leaf.
   const double margin = kBorderMargin * (1.0 + query.cwiseAbs().maxCoeff());
@@ -198,39 +197,47 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   constexpr int kMaxSpan = 4;  // cells are at least the radius wide
   double axis_d2[3][kMaxSpan];
   for (int a = 0; a < 3; ++a) {
-    for (int c = lo(a); c <= hi(a) && c - lo(a) < kMaxSpan; ++c) {
-      const double below = c * cell_size_ - margin - query(a);
-      const double above = query(a) - (c + 1) * cell_size_ - margin;
+    for (int c = 0; c <= hi(a) - lo(a) && c < kMaxSpan; ++c) {
+      const double below = (lo(a) + c) * cell_size_ - margin - query(a);
+      const double above = query(a) - (lo(a) + c + 1) * cell_size_ - margin;
       const double d = std::max({below, above, 0.0});
-      axis_d2[a][c - lo(a)] = d * d;
+      axis_d2[a][c] = d * d;
     }
   }
-  std::array<std::pair<double, VoxelKey>, kMaxSpan * kMaxSpan * kMaxSpan> cells;
-  int cell_count = 0;
-  for (int x = lo.x(); x <= hi.x() && x - lo.x() < kMaxSpan; ++x) {
-    for (int y = lo.y(); y <= hi.y() && y - lo.y() < kMaxSpan; ++y) {
-      const double dxy = axis_d2[0][x - lo.x()] + axis_d2[1][y - lo.y()];
-      for (int z = lo.z(); z <= hi.z() && z - lo.z() < kMaxSpan; ++z) {
-        const double d2 = dxy + axis_d2[2][z - lo.z()];
+  // Cells overlapping the ball, grouped by how many axes separate them from the query
+  // (own cell, face, edge, corner neighbours): near cells come first without a sort, so the
+  // k-th distance soon prunes the rest. Offsets from lo are packed as x * 16 + y * 4 + z.
+  constexpr int kMaxCells = kMaxSpan * kMaxSpan * kMaxSpan;
+  double cell_d2[4][kMaxCells];
+  int cell_offset[4][kMaxCells];
+  int class_size[4] = {0, 0, 0, 0};
+  const VoxelKey span = (hi - lo).cwiseMin(kMaxSpan - 1);
+  for (int x = 0; x <= span.x(); ++x) {
+    for (int y = 0; y <= span.y(); ++y) {
+      const double dxy = axis_d2[0][x] + axis_d2[1][y];
+      const int nxy = (axis_d2[0][x] > 0.0) + (axis_d2[1][y] > 0.0);
+      for (int z = 0; z <= span.z(); ++z) {
+        const double d2 = dxy + axis_d2[2][z];
         if (d2 > r2) continue;
-        int i = cell_count++;
-        while (i > 0 && cells[i - 1].first > d2) {
-          cells[i] = cells[i - 1];
-          --i;
-        }
-        cells[i] = {d2, VoxelKey(x, y, z)};
+        const int cls = nxy + (axis_d2[2][z] > 0.0);
+        cell_d2[cls][class_size[cls]] = d2;
+        cell_offset[cls][class_size[cls]++] = x * 16 + y * 4 + z;
       }
     }
   }
   Best best;
   best.k = k;
-  for (int c = 0; c < cell_count; ++c) {
-    if (best.full() && cells[c].first > best.worst()) break;
-    const std::int32_t index = cell_index_.find(cells[c].second);
-    if (index == VoxelHashTable::kAbsent) continue;
-    for (const Eigen::Vector3f& pf : cells_[index].points) {
-      const double d2 = squaredDistance(pf, query);
-      if (d2 <= r2) best.offer({d2, &pf});
+  for (int cls = 0; cls < 4; ++cls) {
+    for (int c = 0; c < class_size[cls]; ++c) {
+      if (best.full() && cell_d2[cls][c] > best.worst()) continue;
+      const int offset = cell_offset[cls][c];
+      const std::int32_t index =
+          cell_index_.find(lo + VoxelKey(offset >> 4, (offset >> 2) & 3, offset & 3));
+      if (index == VoxelHashTable::kAbsent) continue;
+      for (const Eigen::Vector3f& pf : cells_[index].points) {
+        const double d2 = squaredDistance(pf, query);
+        if (d2 <= r2) best.offer({d2, &pf});
+      }
     }
   }
   Neighbors result;
