@@ -8,6 +8,7 @@ liosam_module(registration
     scan_matcher.cpp
     voxel_downsample.cpp
     voxel_map.cpp
+    voxel_map_knn.cpp
   DEPS liosam_core Ceres::ceres TBB::tbb Eigen3::Eigen)
 
 liosam_test(registration_test

@@ -53,7 +53,8 @@ struct AssociationParams {
   double plane_max_deviation = 0.2;  // m
   double kernel_scale = 0.1;         // m, Cauchy scale
   double max_residual = 1.0;         // m
-  bool parallel = true;              // TBB over points, same result as sequential
+  bool parallel = true;  // TBB over points, same result as sequential; 1.8x faster with a
+                         // free second core, no gain when both are busy (measured)
 };
 
 /// Associates one scan's features (lidar frame) with a map, pose after pose, as the

@@ -155,6 +155,49 @@ void BM_KnnNanoflannStatic(benchmark::State& state) {
 }
 BENCHMARK(BM_KnnNanoflannStatic)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+/// nanoflann's dynamic kd-tree (incremental, but no merging of keyframes into leaves, so it
+/// holds every keyframe point): Arg 0 = cost of adding one keyframe's planar points to a
+/// 25-keyframe index, Arg 1 = the 2000 queries against it.
+void BM_NanoflannDynamic(benchmark::State& state) {
+  const Fixture& f = fixture();
+  PointCloud all;
+  std::vector<std::size_t> starts;
+  for (int i = 0; i <= 25; ++i) {
+    const Pose T = test_scene::poseAlong(i);
+    starts.push_back(all.size());
+    const PointCloud planes = transformCloud(test_scene::scan(f.scene, T, 1000u + i).planes, T);
+    all.insert(all.end(), planes.begin(), planes.end());
+  }
+  starts.push_back(all.size());
+  PointCloud indexed;  // the dataset grows as keyframes are added, as the index expects
+  indexed.reserve(all.size());
+  const CloudAdaptor adaptor{indexed};
+  using DynamicTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<
+      nanoflann::L2_Simple_Adaptor<float, CloudAdaptor>, CloudAdaptor, 3>;
+  const PointCloud queries = queriesInWorld(f);
+  std::uint32_t indices[5];
+  float distances[5];
+  for (auto _ : state) {
+    state.PauseTiming();
+    indexed.assign(all.begin(), all.begin() + starts[25]);
+    DynamicTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10), all.size());
+    state.ResumeTiming();
+    if (state.range(0) == 0) {
+      indexed.insert(indexed.end(), all.begin() + starts[25], all.end());
+      tree.addPoints(starts[25], starts[26] - 1);
+    } else {
+      for (const auto& q : queries) {
+        nanoflann::KNNResultSet<float, std::uint32_t> result(5);
+        result.init(indices, distances);
+        tree.findNeighbors(result, q.data(), nanoflann::SearchParams());
+        benchmark::DoNotOptimize(distances[0]);
+      }
+    }
+  }
+  state.counters["index_points"] = static_cast<double>(starts[25]);
+}
+BENCHMARK(BM_NanoflannDynamic)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // ---- Ceres: one cost function per correspondence vs one for the whole scan ----
 
 class PoseManifold : public ceres::Manifold {

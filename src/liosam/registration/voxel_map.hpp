@@ -7,7 +7,11 @@
 // keyframe costs O(points of that keyframe) and a query costs O(points in the few cells
 // around it), independent of the map size. The matcher only accepts neighbours within ~1 m
 // (LIO-SAM's test on the 5th neighbour), so a search bounded by that radius loses nothing.
-// registration_benchmark compares it with nanoflann's static and dynamic kd-trees.
+// Measured (registration_benchmark, 27k-point planar map, 2000 queries, CPU time on a
+// loaded 2-core machine): this map 1.6 ms of queries and 1.4 ms to add a keyframe and drop
+// the oldest; a static nanoflann kd-tree 1.1 ms of queries but 4.4 ms to rebuild per scan;
+// nanoflann's dynamic kd-tree 1.2 ms to add a keyframe but 5.9 ms of queries, since it
+// cannot merge keyframes into leaves (136k points) and searches log(n) sub-trees.
 //
 // Structure: two nested world-anchored grids. The *leaf* grid (leaf size, e.g. 0.2 m edges,
 // 0.4 m planes) holds one map point per occupied leaf: the centroid of every keyframe point
@@ -71,7 +75,8 @@ class VoxelMap {
   double searchRadius() const { return search_radius_; }
 
   /// The min(k, n) nearest map points among the n within searchRadius() of `query`, exact
-  /// (every cell overlapping the search ball is scanned); ties broken by x, y, z.
+  /// (every cell that overlaps the search ball and could hold a nearer point than the k-th
+  /// found is scanned) for coordinates within 100 km of the origin; ties broken by x, y, z.
   /// Throws std::invalid_argument unless 0 < k <= Neighbors::kCapacity.
   Neighbors knn(const Eigen::Vector3d& query, int k = 5) const;
 
