@@ -1,0 +1,24 @@
+liosam_module(graph
+  SOURCES
+    information.cpp
+    between_factor.cpp
+    gps_factor.cpp
+    pose_graph.cpp
+    covariance_tracker.cpp
+    gps_converter.cpp
+    global_graph.cpp
+  DEPS liosam_core liosam_imu liosam_registration liosam_odometry liosam_output liosam_geographiclib
+       Ceres::ceres spdlog::spdlog fmt::fmt)
+
+liosam_test(graph_test
+  SOURCES
+    factors_test.cpp
+    pose_graph_test.cpp
+    gps_converter_test.cpp
+    global_graph_test.cpp
+  DEPS liosam_graph
+  TIMEOUT 120)
+
+liosam_benchmark(graph_benchmark
+  SOURCES graph_benchmark.cpp
+  DEPS liosam_graph)

@@ -1,0 +1,209 @@
+#include "liosam/graph/global_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "liosam/core/so3.hpp"
+
+namespace liosam::graph {
+namespace {
+
+Mat3 yawRotation(double yaw) { return Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix(); }
+
+}  // namespace
+
+GlobalGraphParams globalGraphParamsFrom(const Config& config) {
+  GlobalGraphParams params;
+  params.gps_enable = config.gps.enable;
+  params.loop_enable = config.loop.enable;
+  params.graph.use_gps_elevation = config.gps.use_elevation;
+  params.gps = gpsConverterParamsFrom(config);
+  return params;
+}
+
+GlobalGraph::GlobalGraph(const Config& config) : GlobalGraph(globalGraphParamsFrom(config)) {}
+
+GlobalGraph::GlobalGraph(const GlobalGraphParams& params)
+    : params_(params), graph_(params.graph), gps_(params.gps) {}
+
+void GlobalGraph::addGps(const GpsFix& fix) {
+  if (params_.gps_enable) gps_.add(fix);
+}
+
+void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, std::size_t index) {
+  const odometry::Keyframe& kf = keyframes[index];
+  if (kf.id != static_cast<int>(index)) {
+    throw std::invalid_argument(fmt::format(
+        "GlobalGraph: keyframe at position {} has id {} (t={:.3f}); ids must be 0, 1, 2, ...",
+        index, kf.id, kf.t));
+  }
+  if (!kf.T_world_imu.matrix().allFinite()) {
+    throw std::invalid_argument(fmt::format("GlobalGraph: keyframe {} (t={:.3f}) has a non-finite pose",
+                                            kf.id, kf.t));
+  }
+  if (index == 0) {
+    graph_.addNode(kf.T_world_imu);
+    covariance_.addFirst();
+  } else {
+    const odometry::Keyframe& prev = keyframes[index - 1];
+    const Pose T_rel = prev.T_world_imu.inverse() * kf.T_world_imu;
+    const Pose T_imu_lidar = kf.T_world_imu.inverse() * kf.T_world_lidar;
+    const Matrix6d information = clampInformation(
+        relativeInformation(kf.information, prev.T_world_imu, kf.T_world_lidar, T_imu_lidar),
+        params_.odometry_bounds);
+    const int from = static_cast<int>(index) - 1;
+    const Pose T_from = graph_.pose(from);
+    const int node = graph_.addNode(T_from * T_rel);
+    graph_.addOdometry(from, node, T_rel, information);
+    covariance_.addFromOdometry(from, T_from, T_rel, information);
+  }
+  times_.push_back(kf.t);
+  const Pose placed = graph_.pose(static_cast<int>(index));
+  poses_.push_back(placed);
+  reported_poses_.push_back(placed);
+  ++counters_.keyframes;
+}
+
+void GlobalGraph::addGpsFactor(int node, const LocalFix& fix) {
+  graph_.addGps(node, fix.p_enu, fix.covariance);
+  const Mat3 R = yawRotation(graph_.gpsAlignment().yaw);
+  covariance_.gpsUpdate(node, R * fix.covariance * R.transpose(),
+                        params_.graph.use_gps_elevation ? 3 : 2);
+  gps_.countAdded();
+  last_gps_enu_ = fix.p_enu;
+}
+
+bool GlobalGraph::tryAlignment() {
+  if (gps_pending_.size() < 2) return false;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& [node, fix] : gps_pending_) centroid += fix.p_enu.head<2>();
+  centroid /= static_cast<double>(gps_pending_.size());
+  double spread = 0.0;
+  for (const auto& [node, fix] : gps_pending_)
+    spread = std::max(spread, (fix.p_enu.head<2>() - centroid).norm());
+  if (spread < params_.gps_alignment_spread) return false;
+  std::vector<Vec3> enu, map;
+  for (const auto& [node, fix] : gps_pending_) {
+    enu.push_back(fix.p_enu);
+    map.push_back(graph_.pose(node).translation());
+  }
+  const GpsAlignment alignment = alignGps(enu, map, params_.graph.use_gps_elevation);
+  graph_.initializeGpsAlignment(alignment);
+  spdlog::info("GPS: ENU frame aligned to the map from {} fixes (yaw {:.2f} deg)",
+               gps_pending_.size(), alignment.yaw * 180.0 / M_PI);
+  for (const auto& [node, fix] : gps_pending_) addGpsFactor(node, fix);
+  gps_pending_.clear();
+  return true;
+}
+
+bool GlobalGraph::processGps(double stream_time) {
+  bool added = false;
+  while (gps_next_ < times_.size()) {
+    const double t = times_[gps_next_];
+    // Wait for a fix after the keyframe, unless the stream is already past any use of it.
+    if (gps_.newestTime() < t && stream_time <= t + params_.gps.max_time_gap) break;
+    const int node = static_cast<int>(gps_next_++);
+    GpsRejection reason{};
+    const std::optional<LocalFix> fix = gps_.interpolate(t, &reason);
+    if (!fix) {
+      gps_.count(reason);
+      continue;
+    }
+    if (!graph_.hasGpsAlignment()) {
+      // Before the alignment the estimate has no position in the ENU frame at all: every
+      // fix is needed, only the spacing applies.
+      if (!gps_pending_.empty() &&
+          (fix->p_enu - gps_pending_.back().second.p_enu).head<2>().norm() < params_.gps.min_spacing) {
+        gps_.count(GpsRejection::Spacing);
+        continue;
+      }
+      gps_pending_.emplace_back(node, *fix);
+      added = tryAlignment() || added;
+      continue;
+    }
+    const Mat3 R = yawRotation(graph_.gpsAlignment().yaw);
+    const Mat3 estimate_enu = R.transpose() * covariance_.positionCovariance(node) * R;
+    if (const auto rejection = gpsFactorGate(*fix, estimate_enu, last_gps_enu_, params_.gps)) {
+      gps_.count(*rejection);
+      continue;
+    }
+    addGpsFactor(node, *fix);
+    added = true;
+  }
+  // Keyframes to come are no older than the first untried one (or the newest).
+  const double next = gps_next_ < times_.size() ? times_[gps_next_] : times_.back();
+  gps_.pruneBefore(next - params_.gps.max_time_gap);
+  return added;
+}
+
+bool GlobalGraph::update(const std::vector<odometry::Keyframe>& keyframes) {
+  if (keyframes.size() < poses_.size()) {
+    throw std::invalid_argument(fmt::format("GlobalGraph: {} keyframes given, {} already in the graph",
+                                            keyframes.size(), poses_.size()));
+  }
+  for (std::size_t i = poses_.size(); i < keyframes.size(); ++i) addKeyframe(keyframes, i);
+  if (poses_.empty()) return false;
+  const double stream_time = std::max(times_.back(), gps_.newestTime());
+  bool solve = false;
+  if (params_.gps_enable) solve = processGps(stream_time) || solve;
+  if (!solve) return false;
+
+  const SolveReport report = graph_.optimize();
+  ++counters_.solves;
+  if (!report.usable) {
+    spdlog::warn("graph: solve failed at t={:.3f}; keeping the previous estimate", times_.back());
+    return false;
+  }
+  poses_ = graph_.poses();
+  bool moved = false;
+  for (std::size_t i = 0; i < poses_.size() && !moved; ++i) {
+    const Pose d = reported_poses_[i].inverse() * poses_[i];
+    moved = d.translation().norm() > params_.correction_translation ||
+            so3::log(Mat3(d.linear())).norm() > params_.correction_rotation;
+  }
+  if (!moved) return false;
+  reported_poses_ = poses_;
+  ++counters_.corrections;
+  return true;
+}
+
+GraphCounters GlobalGraph::counters() const {
+  GraphCounters c = counters_;
+  c.gps = gps_.counters();
+  c.gps_pending = gps_pending_.size();
+  return c;
+}
+
+std::optional<GpsAlignment> GlobalGraph::gpsAlignment() const {
+  if (!graph_.hasGpsAlignment()) return std::nullopt;
+  return graph_.gpsAlignment();
+}
+
+PoseGraphExport GlobalGraph::exportGraph() const {
+  PoseGraphExport out;
+  out.vertices = poses_;
+  for (const PoseEdge& e : graph_.edges()) out.edges.push_back({e.from, e.to, e.T_from_to, e.information});
+  if (!graph_.hasGpsAlignment()) return out;
+  const Pose T_map_enu = graph_.gpsAlignment().T_map_enu();
+  const int enu_vertex = static_cast<int>(out.vertices.size());
+  out.vertices.push_back(T_map_enu);
+  const int rows = params_.graph.use_gps_elevation ? 3 : 2;
+  for (const GpsMeasurement& g : graph_.gpsMeasurements()) {
+    Pose T_enu_node = T_map_enu.inverse() * poses_[static_cast<std::size_t>(g.node)];
+    T_enu_node.translation() = g.p_enu;
+    Mat3 info_enu = Mat3::Zero();
+    info_enu.topLeftCorner(rows, rows) = g.covariance.topLeftCorner(rows, rows).inverse();
+    Matrix6d info = Matrix6d::Zero();
+    const Mat3 R = T_enu_node.linear();
+    info.topLeftCorner<3, 3>() = R.transpose() * info_enu * R;
+    out.edges.push_back({enu_vertex, g.node, T_enu_node, info});
+  }
+  return out;
+}
+
+}  // namespace liosam::graph

@@ -1,0 +1,106 @@
+#pragma once
+// The global keyframe graph behind LIO-SAM's map (paper Sec. III): the lidar odometry's
+// keyframes as pose nodes joined by relative-pose factors, plus GPS factors and loop
+// closures, with the GPS-to-map alignment estimated in the graph (no magnetometer heading).
+//
+// Use, once per processed batch of scans (e.g. in pipeline::LioSamSystem):
+//   for each GPS fix (stream order):        graph.addGps(fix);
+//   if (graph.update(odometry.keyframes())) odometry.correctKeyframes(graph.poses());
+// update() adds the keyframes it has not seen, tries GPS factors for keyframes whose fixes
+// have arrived (a keyframe waits until a fix newer than it exists, or until the stream is
+// max_time_gap past it), runs loop detection at LoopConfig::frequency of stream time, and
+// re-solves the whole graph when a GPS or loop factor was added. When only odometry came,
+// nothing is solved: each new node is placed on its odometry factor, which is optimal.
+//
+// Consistency with the odometry: the relative motion of a new keyframe is read from the
+// odometry's own poses of it and of the previous keyframe (both in the odometry's current
+// frame), so it is right whether or not the caller applied the last correction.
+// update() returns true when some keyframe moved by more than correction_translation /
+// correction_rotation since the poses last reported; smaller changes are kept in poses()
+// without asking the odometry to rebuild its map.
+//
+// Ablation (paper Table II): LIO-odom = GpsConfig::enable and LoopConfig::enable false;
+// LIO-GPS = GPS only; LIO-SAM = both. Deterministic: no threads, no wall clock.
+#include <optional>
+#include <vector>
+
+#include "liosam/core/config.hpp"
+#include "liosam/graph/covariance_tracker.hpp"
+#include "liosam/graph/gps_converter.hpp"
+#include "liosam/graph/pose_graph.hpp"
+#include "liosam/odometry/lidar_inertial_odometry.hpp"
+#include "liosam/output/g2o_file.hpp"
+
+namespace liosam::graph {
+
+struct GlobalGraphParams {
+  bool gps_enable = true;
+  bool loop_enable = true;
+  PoseGraphParams graph;
+  InformationBounds odometry_bounds;
+  GpsConverterParams gps;
+  /// Fixes are collected until their horizontal spread (largest distance from their
+  /// centroid) reaches this many metres; then the alignment is initialized in closed form
+  /// and all of them become factors.
+  double gps_alignment_spread = 15.0;
+  double correction_translation = 1e-3;  // m
+  double correction_rotation = 1e-4;     // rad
+};
+
+GlobalGraphParams globalGraphParamsFrom(const Config& config);
+
+struct GraphCounters {
+  std::size_t keyframes = 0;
+  std::size_t solves = 0;       // full re-solves
+  std::size_t corrections = 0;  // update() calls that returned true
+  GpsCounters gps;
+  std::size_t gps_pending = 0;  // fixes matched to keyframes, waiting for the alignment
+};
+
+class GlobalGraph {
+ public:
+  explicit GlobalGraph(const Config& config);
+  explicit GlobalGraph(const GlobalGraphParams& params);
+
+  /// Buffers a fix (any kind; gated and counted, see gps_converter.hpp).
+  void addGps(const GpsFix& fix);
+  /// See the header comment. Throws std::invalid_argument when the keyframe ids are not
+  /// 0, 1, 2, ... or the list is shorter than the keyframes already added.
+  bool update(const std::vector<odometry::Keyframe>& keyframes);
+
+  /// Corrected T_world_imu of every keyframe added so far.
+  const std::vector<Pose>& poses() const { return poses_; }
+  int size() const { return graph_.size(); }
+  GraphCounters counters() const;
+  /// The ENU frame in the map, once GPS factors are in the graph.
+  std::optional<GpsAlignment> gpsAlignment() const;
+  /// The graph for g2o: vertices 0..N-1 are the keyframes; odometry and loop factors are
+  /// EDGE_SE3:QUAT with their information ([t, rotation] order). With GPS factors, vertex N
+  /// is the ENU frame (T_map_enu) and each GPS factor an edge N -> keyframe whose
+  /// translation is the fix (ENU), whose rotation is the current estimate, and whose
+  /// information has the fix's translation block (rotated into the edge frame, as g2o
+  /// measures the translation error there) and zero rotation rows.
+  PoseGraphExport exportGraph() const;
+  const PoseGraph& poseGraph() const { return graph_; }
+
+ private:
+  void addKeyframe(const std::vector<odometry::Keyframe>& keyframes, std::size_t index);
+  /// GPS factors for keyframes whose fixes are in; returns whether one was added.
+  bool processGps(double stream_time);
+  bool tryAlignment();
+  void addGpsFactor(int node, const LocalFix& fix);
+
+  GlobalGraphParams params_;
+  PoseGraph graph_;
+  CovarianceTracker covariance_;
+  GpsConverter gps_;
+  std::vector<double> times_;  // keyframe times
+  std::size_t gps_next_ = 0;   // first keyframe not yet tried for GPS
+  std::vector<std::pair<int, LocalFix>> gps_pending_;  // before the alignment
+  std::optional<Vec3> last_gps_enu_;
+  std::vector<Pose> poses_;           // current estimate
+  std::vector<Pose> reported_poses_;  // as last reported by update() == true
+  GraphCounters counters_;
+};
+
+}  // namespace liosam::graph
