@@ -18,6 +18,7 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_option("--scenario,-s", options->name, "one of: " + names)->required();
   cmd->add_option("--out,-o", *out, "output folder")->required();
   cmd->add_option("--duration,-d", options->duration, "seconds to record (0 = full scenario)");
+  cmd->add_option("--scale", options->scale, "(0, 1]: shrink the path keeping its shape (short loops still close)");
   cmd->add_option("--seed", options->seed, "world layout and sensor noise seed");
   cmd->add_option("--beams", options->lidar_beams, "lidar beams: 16, 32, 64 or 128");
   cmd->add_flag("--ouster", options->ouster, "Ouster-style clouds (t in ns, ring uint8)");
