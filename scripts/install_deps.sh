@@ -6,7 +6,8 @@ packages=(
   libeigen3-dev libceres-dev libtbb-dev libyaml-cpp-dev libgeographiclib-dev
   libnanoflann-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
-  libroscpp-dev
+  libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev
+  python3-rosmaster python3-rosbag python3-rosparam python3-roslaunch rosout
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
