@@ -6,6 +6,8 @@ liosam_module(graph
     pose_graph.cpp
     covariance_tracker.cpp
     gps_converter.cpp
+    scan_context.cpp
+    loop_closure.cpp
     global_graph.cpp
   DEPS liosam_core liosam_imu liosam_registration liosam_odometry liosam_output liosam_geographiclib
        Ceres::ceres spdlog::spdlog fmt::fmt)
@@ -16,7 +18,10 @@ liosam_test(graph_test
     pose_graph_test.cpp
     gps_converter_test.cpp
     global_graph_test.cpp
-  DEPS liosam_graph
+    scan_context_test.cpp
+    loop_closure_test.cpp
+    sim_keyframes.cpp
+  DEPS liosam_graph liosam_sim liosam_frontend
   TIMEOUT 120)
 
 liosam_benchmark(graph_benchmark

@@ -23,13 +23,15 @@ GlobalGraphParams globalGraphParamsFrom(const Config& config) {
   params.loop_enable = config.loop.enable;
   params.graph.use_gps_elevation = config.gps.use_elevation;
   params.gps = gpsConverterParamsFrom(config);
+  params.loop = loopClosureParamsFrom(config);
+  params.loop_period = config.loop.frequency > 0.0 ? 1.0 / config.loop.frequency : 0.0;
   return params;
 }
 
 GlobalGraph::GlobalGraph(const Config& config) : GlobalGraph(globalGraphParamsFrom(config)) {}
 
 GlobalGraph::GlobalGraph(const GlobalGraphParams& params)
-    : params_(params), graph_(params.graph), gps_(params.gps) {}
+    : params_(params), graph_(params.graph), gps_(params.gps), loops_(params.loop) {}
 
 void GlobalGraph::addGps(const GpsFix& fix) {
   if (params_.gps_enable) gps_.add(fix);
@@ -49,6 +51,7 @@ void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, 
   if (index == 0) {
     graph_.addNode(kf.T_world_imu);
     covariance_.addFirst();
+    path_.push_back(0.0);
   } else {
     const odometry::Keyframe& prev = keyframes[index - 1];
     const Pose T_rel = prev.T_world_imu.inverse() * kf.T_world_imu;
@@ -61,7 +64,9 @@ void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, 
     const int node = graph_.addNode(T_from * T_rel);
     graph_.addOdometry(from, node, T_rel, information);
     covariance_.addFromOdometry(from, T_from, T_rel, information);
+    path_.push_back(path_.back() + T_rel.translation().norm());
   }
+  if (params_.loop_enable) loops_.addKeyframe(kf);
   times_.push_back(kf.t);
   const Pose placed = graph_.pose(static_cast<int>(index));
   poses_.push_back(placed);
@@ -141,6 +146,22 @@ bool GlobalGraph::processGps(double stream_time) {
   return added;
 }
 
+bool GlobalGraph::processLoops(const std::vector<odometry::Keyframe>& keyframes) {
+  const double t = times_.back();
+  if (last_loop_search_ && t < *last_loop_search_ + params_.loop_period) return false;
+  last_loop_search_ = t;
+  const int query = size() - 1;
+  const std::optional<LoopConstraint> loop = loops_.detect(query, keyframes, poses_, path_);
+  if (!loop) return false;
+  graph_.addLoop(loop->match, loop->query, loop->T_match_query, loop->information);
+  covariance_.loopUpdate(loop->match, loop->query, poses_[static_cast<std::size_t>(loop->match)],
+                         loop->T_match_query, loop->information);
+  spdlog::debug("loop {} -> {} ({}, fitness {:.3f} m, {} matches)", loop->match, loop->query,
+                loop->source == LoopSource::Distance ? "distance" : "scan context", loop->fitness,
+                loop->correspondences);
+  return true;
+}
+
 bool GlobalGraph::update(const std::vector<odometry::Keyframe>& keyframes) {
   if (keyframes.size() < poses_.size()) {
     throw std::invalid_argument(fmt::format("GlobalGraph: {} keyframes given, {} already in the graph",
@@ -151,6 +172,7 @@ bool GlobalGraph::update(const std::vector<odometry::Keyframe>& keyframes) {
   const double stream_time = std::max(times_.back(), gps_.newestTime());
   bool solve = false;
   if (params_.gps_enable) solve = processGps(stream_time) || solve;
+  if (params_.loop_enable) solve = processLoops(keyframes) || solve;
   if (!solve) return false;
 
   const SolveReport report = graph_.optimize();
@@ -176,6 +198,7 @@ GraphCounters GlobalGraph::counters() const {
   GraphCounters c = counters_;
   c.gps = gps_.counters();
   c.gps_pending = gps_pending_.size();
+  c.loops = loops_.counters();
   return c;
 }
 

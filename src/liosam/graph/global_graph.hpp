@@ -27,6 +27,7 @@
 #include "liosam/core/config.hpp"
 #include "liosam/graph/covariance_tracker.hpp"
 #include "liosam/graph/gps_converter.hpp"
+#include "liosam/graph/loop_closure.hpp"
 #include "liosam/graph/pose_graph.hpp"
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
 #include "liosam/output/g2o_file.hpp"
@@ -39,12 +40,16 @@ struct GlobalGraphParams {
   PoseGraphParams graph;
   InformationBounds odometry_bounds;
   GpsConverterParams gps;
+  LoopClosureParams loop;
+  double loop_period = 1.0;  // s of stream time between loop searches (1 / LoopConfig::frequency; 0 = every keyframe)
   /// Fixes are collected until their horizontal spread (largest distance from their
   /// centroid) reaches this many metres; then the alignment is initialized in closed form
   /// and all of them become factors.
   double gps_alignment_spread = 15.0;
-  double correction_translation = 1e-3;  // m
-  double correction_rotation = 1e-4;     // rad
+  /// A correction is reported (and the odometry rebuilds its map and restarts its window)
+  /// only when some keyframe moved more than this since the last report.
+  double correction_translation = 0.02;  // m
+  double correction_rotation = 0.002;    // rad
 };
 
 GlobalGraphParams globalGraphParamsFrom(const Config& config);
@@ -55,6 +60,7 @@ struct GraphCounters {
   std::size_t corrections = 0;  // update() calls that returned true
   GpsCounters gps;
   std::size_t gps_pending = 0;  // fixes matched to keyframes, waiting for the alignment
+  LoopCounters loops;
 };
 
 class GlobalGraph {
@@ -89,11 +95,16 @@ class GlobalGraph {
   bool processGps(double stream_time);
   bool tryAlignment();
   void addGpsFactor(int node, const LocalFix& fix);
+  /// Loop search for the newest keyframe when the period has passed; whether one was added.
+  bool processLoops(const std::vector<odometry::Keyframe>& keyframes);
 
   GlobalGraphParams params_;
   PoseGraph graph_;
   CovarianceTracker covariance_;
   GpsConverter gps_;
+  LoopDetector loops_;
+  std::optional<double> last_loop_search_;
+  std::vector<double> path_;   // cumulative odometry path length at each keyframe (m)
   std::vector<double> times_;  // keyframe times
   std::size_t gps_next_ = 0;   // first keyframe not yet tried for GPS
   std::vector<std::pair<int, LocalFix>> gps_pending_;  // before the alignment
