@@ -1,0 +1,68 @@
+#pragma once
+// The node's processing thread around the shared estimator (pipeline::LioSamSystem, the one
+// `liosam run` uses): it takes measurements from the InputQueue in arrival order, restores
+// header-stamp order through the ImuGate, and feeds them exactly as the offline run does --
+// add one measurement, then process() -- so a stream without dropped scans gives the offline
+// trajectory bit for bit. Results go to the handler on this thread, one call per processed
+// scan, in stream order.
+#include <atomic>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "liosam/node/imu_gate.hpp"
+#include "liosam/node/input_queue.hpp"
+#include "liosam/pipeline/lio_sam_system.hpp"
+
+namespace liosam::node {
+
+struct ProcessedScan {
+  const odometry::ScanResult& result;
+  const pipeline::LioSamSystem& system;  // keyframes() etc. are valid during the call
+  double latency = 0.0;  // wall seconds from the scan's arrival at the node to now
+  bool at_end = false;   // processed by finish() (end of stream), not online
+};
+
+using ResultHandler = std::function<void(const ProcessedScan&)>;
+
+class OnlineEstimator {
+ public:
+  /// Starts the processing thread. The queue must outlive the estimator. The ImuGate's lead
+  /// is half of config.lidar.scan_period; `max_imu_hold` defaults to the offline reader's
+  /// reorder window.
+  OnlineEstimator(const Config& config, InputQueue& queue, ResultHandler on_result,
+                  double max_imu_hold = 1.0);
+  /// Calls finish().
+  ~OnlineEstimator();
+  OnlineEstimator(const OnlineEstimator&) = delete;
+  OnlineEstimator& operator=(const OnlineEstimator&) = delete;
+
+  /// Closes the queue, processes what it still holds, flushes the scans waiting for IMU
+  /// (as `liosam run` does at the end of a bag) and joins the thread. Idempotent.
+  void finish();
+
+  /// A copy of the estimator's counters, updated after every measurement.
+  odometry::OdometryCounters counters() const;
+  /// True once the thread stopped on an exception (logged); it then consumes nothing more.
+  bool failed() const { return failed_; }
+
+ private:
+  void run();
+  void feed(const std::vector<ImuSample>& samples);
+  void deliver(const std::vector<odometry::ScanResult>& results);
+
+  pipeline::LioSamSystem system_;
+  InputQueue& queue_;
+  ResultHandler on_result_;
+  ImuGate gate_;
+  bool at_end_ = false;  // the queue is closed: what follows is finish()'s flush
+  std::deque<std::pair<double, Clock::time_point>> arrivals_;  // stamps fed, not yet answered
+  mutable std::mutex counters_mutex_;
+  odometry::OdometryCounters counters_;
+  std::atomic<bool> failed_{false};
+  std::thread thread_;
+};
+
+}  // namespace liosam::node
