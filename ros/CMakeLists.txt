@@ -35,6 +35,7 @@ target_compile_options(liosam_node_core PRIVATE -Wall -Wextra)
 add_executable(liosam_node
   ${NODE_DIR}/liosam_node.cpp
   ${NODE_DIR}/node.cpp
+  ${NODE_DIR}/map_publisher.cpp
   ${NODE_DIR}/node_params.cpp
   ${NODE_DIR}/ros_messages.cpp)
 target_include_directories(liosam_node SYSTEM PRIVATE ${LIOSAM_STD_SRVS_INCLUDE}

@@ -161,9 +161,9 @@ def check(probe_path, summary_path, bag_stats_path, imu_rate, max_drops):
     # Mapping odometry: one per processed scan; every scan either processed, dropped or
     # waiting for the IMU to initialize.
     processed, dropped = summary["scans_processed"], summary["scans_dropped"]
-    waiting = summary["odometry"]["waiting_for_imu"]
-    print("scans: bag %d, received %d, processed %d, dropped %d, before initialization %d; mapping odometry %d"
-          % (bag["scans"], summary["scans_received"], processed, dropped, waiting, len(mapping)))
+    waiting = summary["odometry"]["waiting_for_imu"] + summary["scans_out_of_order"]
+    print("scans: bag %d, received %d, processed %d, dropped %d, before initialization or out of order %d;"
+          " mapping odometry %d" % (bag["scans"], summary["scans_received"], processed, dropped, waiting, len(mapping)))
     if summary["scans_received"] != bag["scans"]:
         failures.append("node received %d of %d scans" % (summary["scans_received"], bag["scans"]))
     if len(mapping) != processed:

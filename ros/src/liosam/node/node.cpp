@@ -7,11 +7,9 @@
 
 #include "liosam/io/pointcloud2_decoder.hpp"
 #include "liosam/io/ros_conversions.hpp"
-#include "liosam/node/map_clouds.hpp"
 #include "liosam/node/map_saver.hpp"
 #include "liosam/node/ros_messages.hpp"
 #include "liosam/output/json_file.hpp"
-#include "liosam/registration/voxel_downsample.hpp"
 
 namespace liosam::node {
 namespace {
@@ -39,8 +37,6 @@ LioSamNode::LioSamNode(const ros::NodeHandle& nh, const ros::NodeHandle& private
   imu_odometry_pub_ = nh_.advertise<nav_msgs::Odometry>("odometry/imu", 2000);
   odometry_pub_ = nh_.advertise<nav_msgs::Odometry>("lio_sam/mapping/odometry", 100);
   path_pub_ = nh_.advertise<nav_msgs::Path>("lio_sam/mapping/path", 1);
-  local_map_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lio_sam/mapping/map_local", 1);
-  global_map_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lio_sam/mapping/map_global", 1);
   registered_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lio_sam/mapping/cloud_registered", 10);
   lag_pub_ = nh_.advertise<std_msgs::Float64>("lio_sam/mapping/lag", 100);
   latency_pub_ = nh_.advertise<std_msgs::Float64>("lio_sam/mapping/latency", 100);
@@ -52,7 +48,7 @@ LioSamNode::LioSamNode(const ros::NodeHandle& nh, const ros::NodeHandle& private
   service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
   service_spinner_->start();
 
-  map_thread_ = std::thread([this] { mapLoop(); });
+  maps_ = std::make_unique<MapPublisher>(nh_, keyframes_, setup_);
   estimator_ = std::make_unique<OnlineEstimator>(
       setup_.config, queue_, [this](const ProcessedScan& s) { onResult(s); }, p.max_imu_hold);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
@@ -82,7 +78,7 @@ void LioSamNode::onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   queued.received = Clock::now();
   try {
     queued.scan = io::decodeCloud(*msg, cloud_sub_.getTopic()).scan;
-  } catch (const io::DecodeError& e) {
+  } catch (const std::exception& e) {  // DecodeError, or a stamp ROS cannot hold
     ++clouds_unusable_;
     ROS_WARN_THROTTLE(5.0, "liosam_node: cloud skipped: %s", e.what());
     return;
@@ -101,16 +97,23 @@ void LioSamNode::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
     return;
   }
   queue_.pushImu(*sample);
+  try {
+    publishImuOdometry(*sample);
+  } catch (const std::exception& e) {
+    ROS_WARN_THROTTLE(5.0, "liosam_node: no IMU odometry at t=%.6f: %s", sample->t, e.what());
+  }
+}
 
+void LioSamNode::publishImuOdometry(const ImuSample& imu) {
   std::optional<imu::NavState> state;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
     state.swap(new_state_);
   }
   if (state) imu_odometry_.reset(*state, imu_buffer_);
-  if (!imu_buffer_.push(*sample)) return;  // out of order or duplicate: counted by the buffer
-  imu_buffer_.pruneBefore(sample->t - kImuHistory);
-  const auto out = imu_odometry_.update(*sample);
+  if (!imu_buffer_.push(imu)) return;  // out of order or duplicate: counted by the buffer
+  imu_buffer_.pruneBefore(imu.t - kImuHistory);
+  const auto out = imu_odometry_.update(imu);
   if (!out) return;
   const NodeParams& p = setup_.params;
   imu_odometry_pub_.publish(toOdometryMsg(out->T_world_imu, out->velocity, out->angular_velocity,
@@ -144,11 +147,10 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
     if (measured && clock_running) lag_.add(lag);
     if (measured) latency_.add(processed.latency);
     scan_stats_.add(r);
-    last_stamp_ = r.stamp;
   }
 
   if (keyframes_.update(processed.system.keyframes())) {
-    map_wake_.notify_one();
+    maps_->keyframesChanged(r.stamp);
     const KeyframeSnapshot snapshot = keyframes_.snapshot();
     path_pub_.publish(toPathMsg(snapshot, r.stamp, p.odom_frame));
     if (r.keyframe_id && registered_pub_.getNumSubscribers() > 0) {
@@ -156,54 +158,6 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
       registered_pub_.publish(toCloudMsg(registration::transformCloud(kf.clouds->cloud, kf.T_world_lidar),
                                          r.stamp, p.odom_frame));
     }
-  }
-}
-
-void LioSamNode::mapLoop() {
-  const NodeParams& p = setup_.params;
-  const auto local_period = std::chrono::duration<double>(p.local_map_period);
-  const auto global_period = std::chrono::duration<double>(p.global_map_period);
-  auto next_local = Clock::now(), next_global = Clock::now();
-  std::uint64_t local_version = 0, global_version = 0;
-  std::unique_lock<std::mutex> lock(map_mutex_);
-  while (!stop_maps_) {
-    const auto next = std::min(next_local, next_global);
-    map_wake_.wait_until(lock, std::chrono::time_point_cast<Clock::duration>(next),
-                         [this] { return stop_maps_; });
-    if (stop_maps_) break;
-    lock.unlock();
-    const auto now = Clock::now();
-    const std::uint64_t version = keyframes_.version();
-    double stamp;
-    {
-      std::lock_guard<std::mutex> stats_lock(stats_mutex_);
-      stamp = last_stamp_;
-    }
-    if (now >= next_local) {
-      next_local = now + std::chrono::duration_cast<Clock::duration>(local_period);
-      if (version != local_version && local_map_pub_.getNumSubscribers() > 0) {
-        const KeyframeSnapshot snapshot = keyframes_.snapshot();
-        const auto recent = lastKeyframes(snapshot, static_cast<std::size_t>(setup_.config.mapping.sub_keyframes));
-        registration::PointCloud map = worldCloud(snapshot, recent, &KeyframeClouds::edges,
-                                                  setup_.config.features.mapping_corner_leaf);
-        const registration::PointCloud planes = worldCloud(snapshot, recent, &KeyframeClouds::planes,
-                                                           setup_.config.features.mapping_surf_leaf);
-        map.insert(map.end(), planes.begin(), planes.end());
-        local_map_pub_.publish(toCloudMsg(map, stamp, p.odom_frame));
-        local_version = version;
-      }
-    }
-    if (now >= next_global) {
-      next_global = now + std::chrono::duration_cast<Clock::duration>(global_period);
-      if (version != global_version && global_map_pub_.getNumSubscribers() > 0) {
-        const KeyframeSnapshot snapshot = keyframes_.snapshot();
-        const auto near = keyframesNear(snapshot, p.global_map_radius, p.global_map_density);
-        global_map_pub_.publish(toCloudMsg(worldCloud(snapshot, near, &KeyframeClouds::cloud, p.global_map_leaf),
-                                           stamp, p.odom_frame));
-        global_version = version;
-      }
-    }
-    lock.lock();
   }
 }
 
@@ -242,6 +196,7 @@ nlohmann::json LioSamNode::summary() const {
   s["max_imu_waiting"] = q.max_imu_waiting;
   s["max_scans_waiting"] = q.max_scans_waiting;
   s["max_queued_scans"] = setup_.params.max_queued_scans;
+  s["scans_out_of_order"] = estimator_->scansOutOfOrder();
   s["failed"] = estimator_->failed();
   s["lag_seconds"] = lag_.toJson();
   s["latency_seconds"] = latency_.toJson();
@@ -256,12 +211,7 @@ void LioSamNode::shutdown() {
   cloud_sub_.shutdown();
   imu_sub_.shutdown();
   estimator_->finish();
-  {
-    std::lock_guard<std::mutex> lock(map_mutex_);
-    stop_maps_ = true;
-  }
-  map_wake_.notify_all();
-  if (map_thread_.joinable()) map_thread_.join();
+  maps_->stop();
   service_spinner_->stop();
   save_map_srv_.shutdown();
   if (setup_.params.save_on_exit) {

@@ -6,7 +6,7 @@
 //     InputQueue, and publish IMU-rate odometry -- never wait for the estimator;
 //   processing (OnlineEstimator): the estimator, then mapping odometry, path, registered
 //     cloud, lag and the trajectory file;
-//   maps: local and global map clouds at a wall-clock period, from a KeyframeStore copy;
+//   maps (MapPublisher): local and global map clouds from a KeyframeStore copy;
 //   service (own callback queue): save_map, from the same copy.
 //
 // Published (names as LIO-SAM's, relative to the node's namespace):
@@ -21,11 +21,9 @@
 //   TF odom -> base_link (IMU rate), static map -> odom (identity) and base_link -> lidar.
 // Service lio_sam/save_map (std_srvs/Trigger; see onSaveMap).
 #include <atomic>
-#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -42,6 +40,7 @@
 #include "liosam/node/input_queue.hpp"
 #include "liosam/node/keyframe_store.hpp"
 #include "liosam/node/lag_stats.hpp"
+#include "liosam/node/map_publisher.hpp"
 #include "liosam/node/node_params.hpp"
 #include "liosam/node/online_estimator.hpp"
 #include "liosam/output/trajectory_file.hpp"
@@ -66,11 +65,11 @@ class LioSamNode {
  private:
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void publishImuOdometry(const ImuSample& imu);
   void onResult(const ProcessedScan& processed);
   /// Saves into the private parameter ~save_map_directory (else savePCDDirectory) with the
   /// voxel leaf ~save_map_resolution (else mapSaveLeafSize), both read at each call.
   bool onSaveMap(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
-  void mapLoop();
   void publishStaticFrames();
   nlohmann::json summary() const;
 
@@ -90,10 +89,8 @@ class LioSamNode {
   mutable std::mutex stats_mutex_;
   LagStats lag_, latency_;
   pipeline::RunStatistics scan_stats_;
-  double last_stamp_ = 0.0;  // newest processed scan (processing thread)
 
-  ros::Publisher imu_odometry_pub_, odometry_pub_, path_pub_, local_map_pub_, global_map_pub_,
-      registered_pub_, lag_pub_, latency_pub_;
+  ros::Publisher imu_odometry_pub_, odometry_pub_, path_pub_, registered_pub_, lag_pub_, latency_pub_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
 
@@ -101,10 +98,7 @@ class LioSamNode {
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::ServiceServer save_map_srv_;
 
-  std::mutex map_mutex_;
-  std::condition_variable map_wake_;
-  bool stop_maps_ = false;
-  std::thread map_thread_;
+  std::unique_ptr<MapPublisher> maps_;
 
   std::unique_ptr<OnlineEstimator> estimator_;
   ros::Subscriber cloud_sub_, imu_sub_;

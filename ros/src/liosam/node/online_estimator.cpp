@@ -38,6 +38,13 @@ void OnlineEstimator::run() {
       } else {
         auto& queued = std::get<QueuedScan>(*item);
         const double stamp = queued.scan.stamp;
+        if (last_scan_stamp_ && stamp <= *last_scan_stamp_) {
+          ++scans_out_of_order_;
+          spdlog::warn("scan at t={:.6f} skipped: not after the previous scan (t={:.6f})", stamp,
+                       *last_scan_stamp_);
+          continue;
+        }
+        last_scan_stamp_ = stamp;
         gate_.beforeScan(stamp, released);
         feed(released);
         arrivals_.emplace_back(stamp, queued.received);

@@ -9,6 +9,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 
@@ -47,6 +48,9 @@ class OnlineEstimator {
   odometry::OdometryCounters counters() const;
   /// True once the thread stopped on an exception (logged); it then consumes nothing more.
   bool failed() const { return failed_; }
+  /// Scans not fed because their stamp was not after the previous scan's (a restarted
+  /// driver or bag, or a second publisher): the stamp order cannot be restored online.
+  std::size_t scansOutOfOrder() const { return scans_out_of_order_; }
 
  private:
   void run();
@@ -58,6 +62,8 @@ class OnlineEstimator {
   ResultHandler on_result_;
   ImuGate gate_;
   bool at_end_ = false;  // the queue is closed: what follows is finish()'s flush
+  std::optional<double> last_scan_stamp_;
+  std::atomic<std::size_t> scans_out_of_order_{0};
   std::deque<std::pair<double, Clock::time_point>> arrivals_;  // stamps fed, not yet answered
   mutable std::mutex counters_mutex_;
   odometry::OdometryCounters counters_;

@@ -1,5 +1,6 @@
 #include "liosam/node/online_estimator.hpp"
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 
@@ -128,6 +129,26 @@ TEST(OnlineEstimator, SweepsPublishedAtTheirEndStillGiveTheOfflineTrajectory) {
   InputQueue queue(rec.scans);
   expectIdentical(collect(rec.config, queue, publishedLate(rec.messages, 0.13), false),
                   offlineTrajectory(rec));
+}
+
+TEST(OnlineEstimator, AScanNotAfterThePreviousOneIsSkippedAndCounted) {
+  const Recording& rec = recording();
+  std::vector<io::SensorMessage> messages = rec.messages;
+  const auto tenth = std::find_if(messages.begin() + static_cast<std::ptrdiff_t>(messages.size() / 2),
+                                  messages.end(), [](const io::SensorMessage& m) {
+                                    return std::holds_alternative<LidarScan>(m.data);
+                                  });
+  ASSERT_NE(tenth, messages.end());
+  messages.push_back(*tenth);  // a publisher restarted: an old sweep again
+  InputQueue queue(rec.scans + 1);
+  std::vector<StampedPose> poses;
+  OnlineEstimator estimator(rec.config, queue, [&](const ProcessedScan& s) {
+    poses.push_back({s.result.stamp, s.result.T_world_imu_at_stamp});
+  });
+  for (const auto& m : messages) push(queue, m);
+  estimator.finish();
+  EXPECT_EQ(estimator.scansOutOfOrder(), 1u);
+  expectIdentical(poses, offlineTrajectory(rec));
 }
 
 TEST(OnlineEstimator, AnOverloadedQueueDropsOldScansButNoImu) {
