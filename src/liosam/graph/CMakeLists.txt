@@ -8,6 +8,7 @@ liosam_module(graph
     gps_converter.cpp
     scan_context.cpp
     loop_closure.cpp
+    graph_export.cpp
     global_graph.cpp
   DEPS liosam_core liosam_imu liosam_registration liosam_odometry liosam_output liosam_geographiclib
        Ceres::ceres spdlog::spdlog fmt::fmt)
@@ -25,5 +26,5 @@ liosam_test(graph_test
   TIMEOUT 120)
 
 liosam_benchmark(graph_benchmark
-  SOURCES graph_benchmark.cpp
-  DEPS liosam_graph)
+  SOURCES graph_benchmark.cpp sim_keyframes.cpp
+  DEPS liosam_graph liosam_sim liosam_frontend)

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "liosam/core/so3.hpp"
+#include "liosam/graph/graph_export.hpp"
 
 namespace liosam::graph {
 namespace {
@@ -207,26 +207,6 @@ std::optional<GpsAlignment> GlobalGraph::gpsAlignment() const {
   return graph_.gpsAlignment();
 }
 
-PoseGraphExport GlobalGraph::exportGraph() const {
-  PoseGraphExport out;
-  out.vertices = poses_;
-  for (const PoseEdge& e : graph_.edges()) out.edges.push_back({e.from, e.to, e.T_from_to, e.information});
-  if (!graph_.hasGpsAlignment()) return out;
-  const Pose T_map_enu = graph_.gpsAlignment().T_map_enu();
-  const int enu_vertex = static_cast<int>(out.vertices.size());
-  out.vertices.push_back(T_map_enu);
-  const int rows = params_.graph.use_gps_elevation ? 3 : 2;
-  for (const GpsMeasurement& g : graph_.gpsMeasurements()) {
-    Pose T_enu_node = T_map_enu.inverse() * poses_[static_cast<std::size_t>(g.node)];
-    T_enu_node.translation() = g.p_enu;
-    Mat3 info_enu = Mat3::Zero();
-    info_enu.topLeftCorner(rows, rows) = g.covariance.topLeftCorner(rows, rows).inverse();
-    Matrix6d info = Matrix6d::Zero();
-    const Mat3 R = T_enu_node.linear();
-    info.topLeftCorner<3, 3>() = R.transpose() * info_enu * R;
-    out.edges.push_back({enu_vertex, g.node, T_enu_node, info});
-  }
-  return out;
-}
+PoseGraphExport GlobalGraph::exportGraph() const { return exportPoseGraph(graph_); }
 
 }  // namespace liosam::graph

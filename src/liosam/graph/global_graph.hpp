@@ -80,12 +80,8 @@ class GlobalGraph {
   GraphCounters counters() const;
   /// The ENU frame in the map, once GPS factors are in the graph.
   std::optional<GpsAlignment> gpsAlignment() const;
-  /// The graph for g2o: vertices 0..N-1 are the keyframes; odometry and loop factors are
-  /// EDGE_SE3:QUAT with their information ([t, rotation] order). With GPS factors, vertex N
-  /// is the ENU frame (T_map_enu) and each GPS factor an edge N -> keyframe whose
-  /// translation is the fix (ENU), whose rotation is the current estimate, and whose
-  /// information has the fix's translation block (rotated into the edge frame, as g2o
-  /// measures the translation error there) and zero rotation rows.
+  /// The graph for g2o (graph_export.hpp): keyframes, odometry and loop edges, and with GPS
+  /// an ENU-frame vertex with one position-only edge per GPS factor.
   PoseGraphExport exportGraph() const;
   const PoseGraph& poseGraph() const { return graph_; }
 
