@@ -53,10 +53,19 @@ def record(out_path, ready_file):
     from nav_msgs.msg import Odometry, Path
     from sensor_msgs.msg import PointCloud2
     from std_msgs.msg import Float64
+    from tf2_msgs.msg import TFMessage
 
     rospy.init_node("node_probe", anonymous=True, disable_signals=True)
     data = {"imu_odometry_stamps": [], "mapping_stamps": [], "lag": [], "latency": [],
-            "path_lengths": [], "clouds": {}}
+            "path_lengths": [], "clouds": {}, "tf": {}, "tf_static": []}
+
+    def count_tf(msg):
+        for t in msg.transforms:
+            key = t.header.frame_id + "->" + t.child_frame_id
+            data["tf"][key] = data["tf"].get(key, 0) + 1
+
+    def keep_static(msg):
+        data["tf_static"] += [t.header.frame_id + "->" + t.child_frame_id for t in msg.transforms]
 
     def cloud_counter(name):
         data["clouds"][name] = 0
@@ -77,6 +86,8 @@ def record(out_path, ready_file):
                          queue_size=10000),
         rospy.Subscriber("lio_sam/mapping/path", Path, lambda m: data["path_lengths"].append(len(m.poses)),
                          queue_size=100),
+        rospy.Subscriber("/tf", TFMessage, count_tf, queue_size=100000, tcp_nodelay=True),
+        rospy.Subscriber("/tf_static", TFMessage, keep_static, queue_size=10),
     ]
     for name in ("cloud_registered", "map_local", "map_global"):
         subs.append(rospy.Subscriber("lio_sam/mapping/" + name, PointCloud2, cloud_counter(name), queue_size=10))
@@ -185,6 +196,14 @@ def check(probe_path, summary_path, bag_stats_path, imu_rate, max_drops):
                         % (probe["path_lengths"][-1:] or "no", summary["odometry"]["keyframes"]))
     if probe["clouds"].get("cloud_registered", 0) == 0:
         failures.append("no registered cloud")
+    # TF as LIO-SAM's: odom -> base_link with every IMU odometry, map -> odom and the lidar
+    # mounting static (frames from params.yaml's defaults).
+    print("tf:", probe["tf"], "static:", probe["tf_static"])
+    if probe["tf"].get("odom->base_link", 0) != len(imu):
+        failures.append("odom->base_link %d times for %d IMU odometry messages" % (probe["tf"].get("odom->base_link", 0), len(imu)))
+    for frames in ("map->odom", "base_link->lidar_link"):
+        if frames not in probe["tf_static"]:
+            failures.append("static transform %s missing" % frames)
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0

@@ -3,7 +3,8 @@
 # `rosbag play` of a simulated 20 s campus bag, in three runs:
 #   1x, default queue (3 scans)    must drop nothing and match the offline run
 #   4x, queue deep enough for all   nothing can be dropped: must match the offline run
-#   4x, queue of 1 scan             may drop scans (counted), never IMU samples
+#   4x, queue of 1 scan             may drop scans (counted), never IMU samples; savePCD set,
+#                                   so the map is saved at exit into $HOME/savePCDDirectory
 # Checks per run: odometry/imu at the IMU rate with one message per IMU sample, one mapping
 # odometry per processed scan, every scan accounted for (processed / dropped / before
 # initialization), path and clouds published, a clean exit; where no scan is dropped, the
@@ -24,7 +25,7 @@ ate_margin=${ATE_MARGIN:-0.01}
 if [ -n "${MEASURE:-}" ]; then
   runs=$(for r in $MEASURE; do echo "$r:3:report"; done)
 else
-  runs="1:3:same 4:100000:same 4:1:drops"
+  runs="1:3:same 4:100000:same 4:1:drops:save"
 fi
 
 for tool in rosmaster rosbag rosparam roslaunch /usr/bin/python3; do
@@ -82,18 +83,34 @@ echo "== ROS master on port $port"
 rosmaster --core -p "$port" > "$work/master.log" 2>&1 &
 master_pid=$!
 $probe wait-master 20
+expect_config_error() {  # expect_config_error NEEDLE ARGS...: exit code 2 and a message naming it
+  local needle=$1 code=0; shift
+  timeout 30 "$node_bin" "$@" > "$work/bad_node.log" 2>&1 || code=$?
+  if [ $code -ne 2 ] || ! grep -q -- "$needle" "$work/bad_node.log"; then
+    echo "FAIL: liosam_node $* exited $code without naming '$needle':"; cat "$work/bad_node.log"; exit 1
+  fi
+  echo "bad configuration refused: $(grep -- "$needle" "$work/bad_node.log" | head -1)"
+}
+expect_config_error "no parameters under '/lio_sam'" __name:=bad_node
+printf 'lio_sam:\n  N_SCAN: 0\n' > "$work/bad.yaml"
+expect_config_error "lio_sam/N_SCAN" __name:=bad_node "_config_file:=$work/bad.yaml"
+
 rosparam load "$work/sim/params.yaml"   # LIO-SAM's way: the file's lio_sam: key -> /lio_sam/...
 rosparam set /use_sim_time true         # lag = ROS (bag) time - stamp, with rosbag play --clock
 
 failures=0
 first=1
 for run in $runs; do
-  IFS=: read -r rate queue expect <<< "$run"
+  IFS=: read -r rate queue expect save <<< "$run"
+  if [ "$save" = save ]; then
+    rosparam set /lio_sam/savePCD true
+    rosparam set /lio_sam/savePCDDirectory /exit_map/  # LIO-SAM: relative to $HOME
+  fi
   out="$work/run_${rate}x_q$queue"
   mkdir -p "$out"
   echo "== ${rate}x, up to $queue queued scans"
-  "$node_bin" __name:=liosam_node "_trajectory_file:=$out/trajectory.tum" "_summary_file:=$out/summary.json" \
-    "_max_queued_scans:=$queue" > "$out/node.log" 2>&1 &
+  HOME="$work" "$node_bin" __name:=liosam_node "_trajectory_file:=$out/trajectory.tum" \
+    "_summary_file:=$out/summary.json" "_max_queued_scans:=$queue" > "$out/node.log" 2>&1 &
   node_pid=$!
   $probe wait-subscribed /liosam_node 30 points_raw imu_raw
   $probe record "$out/probe.json" "$out/probe.ready" > "$out/probe.log" 2>&1 &
@@ -130,6 +147,10 @@ for run in $runs; do
   stop "$probe_pid" || true
   probe_pid=""
   if [ $node_code -ne 0 ]; then echo "FAIL: node exited with $node_code"; tail -20 "$out/node.log"; failures=$((failures + 1)); continue; fi
+  if [ "$save" = save ]; then
+    [ -s "$work/exit_map/map_cloud.pcd" ] && [ -s "$work/exit_map/keyframes.tum" ] && echo "map saved at exit into $work/exit_map" \
+      || { echo "FAIL: savePCD did not save the map at exit"; failures=$((failures + 1)); }
+  fi
 
   max_drops=$([ "$expect" = same ] && echo 0 || echo 1000000)
   $probe check "$out/probe.json" "$out/summary.json" "$work/bag_stats.json" "$imu_rate" "$max_drops" || failures=$((failures + 1))

@@ -1,7 +1,5 @@
 #include "liosam/node/node.hpp"
 
-#include <fstream>
-
 #include <fmt/format.h>
 #include <std_msgs/Float64.h>
 
