@@ -73,6 +73,8 @@ class LidarInertialOdometry {
   const OdometryCounters& counters() const { return counters_; }
   const imu::ImuBuffer& imu() const { return imu_; }
   bool initialized() const { return !window_.empty(); }
+  /// Scans added and not yet processed (waiting for the IMU to cover them).
+  std::size_t pendingScans() const { return pending_.size(); }
   /// Replaces the keyframe poses (e.g. after a loop closure), rebuilds the local map and
   /// moves the estimator's state by the correction of the newest keyframe.
   void correctKeyframes(const std::vector<Pose>& T_world_imu);
