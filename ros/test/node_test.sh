@@ -71,10 +71,10 @@ echo "== simulate and run offline"
 "$cli" simulate --scenario campus --duration 20 --out "$work/sim" > "$work/simulate.log" 2>&1
 bag=$(ls "$work"/sim/*.bag)
 "$cli" run --bag "$bag" --config "$work/sim/params.yaml" --out "$work/offline" --quiet > "$work/offline.log" 2>&1
-"$cli" eval --gt "$work/sim/groundtruth.tum" --est "$work/offline/trajectory.tum" --json "$work/offline/eval.json" > /dev/null
+"$cli" eval --gt "$work/sim/groundtruth.tum" --est "$work/offline/trajectory_online.tum" --json "$work/offline/eval.json" > /dev/null
 ate() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["ate_translation_m"]["rmse"])' "$1"; }
 offline_ate=$(ate "$work/offline/eval.json")
-offline_scans=$(wc -l < "$work/offline/trajectory.tum")
+offline_scans=$(wc -l < "$work/offline/trajectory_online.tum")
 echo "offline: $offline_scans scans, ATE $offline_ate m"
 $probe bag-stats "$bag" "$work/bag_stats.json"
 imu_rate=$(/usr/bin/python3 -c 'import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))["lio_sam"].get("imuRate", 200))' "$work/sim/params.yaml")
@@ -156,7 +156,7 @@ for run in $runs; do
   $probe check "$out/probe.json" "$out/summary.json" "$work/bag_stats.json" "$imu_rate" "$max_drops" || failures=$((failures + 1))
   "$cli" eval --gt "$work/sim/groundtruth.tum" --est "$out/trajectory.tum" --json "$out/eval.json" > /dev/null
   node_ate=$(ate "$out/eval.json")
-  same=$(cmp -s "$out/trajectory.tum" "$work/offline/trajectory.tum" && echo "identical to offline" || echo "differs from offline")
+  same=$(cmp -s "$out/trajectory.tum" "$work/offline/trajectory_online.tum" && echo "identical to offline" || echo "differs from offline")
   echo "ATE node $node_ate m vs offline $offline_ate m; trajectory $same"
   if [ "$expect" = same ] && ! /usr/bin/python3 -c 'import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2])) > float(sys.argv[3]))' \
       "$node_ate" "$offline_ate" "$ate_margin"; then

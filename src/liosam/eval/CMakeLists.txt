@@ -1,7 +1,7 @@
 liosam_module(eval
-  SOURCES association.cpp alignment.cpp evaluate.cpp report.cpp svg_plot.cpp
+  SOURCES association.cpp alignment.cpp evaluate.cpp loop_check.cpp report.cpp svg_plot.cpp
   DEPS liosam_core liosam_output Eigen3::Eigen fmt::fmt)
 
 liosam_test(eval_test
-  SOURCES evaluate_test.cpp report_test.cpp
+  SOURCES evaluate_test.cpp loop_check_test.cpp report_test.cpp
   DEPS liosam_eval)

@@ -24,4 +24,8 @@ struct PoseGraphExport {
 /// Writes the graph atomically (temporary file, then rename).
 void writeG2o(const std::string& path, const PoseGraphExport& graph);
 
+/// Reads VERTEX_SE3:QUAT and EDGE_SE3:QUAT lines (others are skipped); throws
+/// std::runtime_error naming the file and line when one of them is malformed.
+PoseGraphExport readG2o(const std::string& path);
+
 }  // namespace liosam

@@ -72,6 +72,30 @@ TEST(G2oFile, WritesVerticesAndEdgesWithUpperTriangularInformation) {
   EXPECT_DOUBLE_EQ(rest[13], 100.0);  // (1,1)
 }
 
+TEST(G2oFile, ReadsBackWhatItWrote) {
+  PoseGraphExport g;
+  g.vertices.resize(3, Pose::Identity());
+  g.vertices[2].translation() = Vec3(2, -1, 0.5);
+  g.vertices[2].linear() = Eigen::AngleAxisd(0.3, Vec3(0, 0, 1)).toRotationMatrix();
+  GraphEdge e;
+  e.from = 0;
+  e.to = 2;
+  e.relative = g.vertices[2];
+  e.information(0, 3) = e.information(3, 0) = 0.25;
+  g.edges.push_back(e);
+  const std::string path = tempPath("liosam_graph_roundtrip.g2o");
+  writeG2o(path, g);
+  const PoseGraphExport back = readG2o(path);
+  ASSERT_EQ(back.vertices.size(), 3u);
+  ASSERT_EQ(back.edges.size(), 1u);
+  EXPECT_TRUE(back.vertices[2].isApprox(g.vertices[2], 1e-8));
+  EXPECT_EQ(back.edges[0].to, 2);
+  EXPECT_TRUE(back.edges[0].relative.isApprox(e.relative, 1e-8));
+  EXPECT_TRUE(back.edges[0].information.isApprox(e.information));
+  std::ofstream(path, std::ios::app) << "EDGE_SE3:QUAT 0 1 0 0\n";
+  EXPECT_THROW(readG2o(path), std::runtime_error);
+}
+
 TEST(JsonFile, WritesAtomically) {
   const std::string path = tempPath("liosam_summary.json");
   writeJson(path, {{"scans", 12}, {"rtf", 25.5}});

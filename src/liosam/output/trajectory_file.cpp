@@ -1,5 +1,6 @@
 #include "liosam/output/trajectory_file.hpp"
 
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,8 +99,16 @@ void TrajectoryWriter::write(const StampedPose& s) {
 
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format) {
-  TrajectoryWriter writer(path, format);
-  for (const auto& s : trajectory) writer.write(s);
+  const std::string temporary = path + ".partial";
+  {
+    TrajectoryWriter writer(temporary, format);
+    for (const auto& s : trajectory) writer.write(s);
+  }
+  std::error_code ec;
+  if (format == TrajectoryFormat::Kitti)
+    std::filesystem::rename(temporary + ".times", path + ".times", ec);
+  if (!ec) std::filesystem::rename(temporary, path, ec);
+  if (ec) throw std::runtime_error("cannot replace '" + path + "': " + ec.message());
 }
 
 }  // namespace liosam

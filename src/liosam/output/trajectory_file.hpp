@@ -30,7 +30,7 @@ class TrajectoryWriter {
   std::ofstream times_;
 };
 
-/// Writes a whole trajectory at once (replacing the file).
+/// Writes a whole trajectory at once, replacing the file atomically (temporary, then rename).
 void writeTrajectory(const std::string& path, const Trajectory& trajectory,
                      TrajectoryFormat format);
 

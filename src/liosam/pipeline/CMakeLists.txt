@@ -1,6 +1,6 @@
 liosam_module(pipeline
-  SOURCES lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
-  DEPS liosam_io liosam_output liosam_odometry nlohmann_json::nlohmann_json spdlog::spdlog)
+  SOURCES corrected_trajectory.cpp lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
+  DEPS liosam_io liosam_output liosam_odometry liosam_graph nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The whole library under one name, for programs built on liosam.
 add_library(liosam INTERFACE)

@@ -13,12 +13,37 @@
 #include "liosam/pipeline/run_summary.hpp"
 
 namespace liosam::pipeline {
+namespace {
+
+/// The cloud and IMU topics, and the GPS topic when GPS is on and the bag has it (a bag
+/// without GPS is normal: the run goes on without, and says so).
+std::vector<std::string> inputTopics(const Config& config, const io::BagReader& reader) {
+  std::vector<std::string> topics = {config.topics.point_cloud, config.topics.imu};
+  if (!config.gps.enable) return topics;
+  const auto bare = [](const std::string& t) { return t.empty() || t[0] != '/' ? t : t.substr(1); };
+  for (const io::TopicInfo& t : reader.topics()) {
+    if (bare(t.name) == bare(config.topics.gps)) {
+      topics.push_back(config.topics.gps);
+      return topics;
+    }
+  }
+  spdlog::warn("bag '{}' has no GPS topic '{}' (gpsTopic): running without GPS factors",
+               reader.path(), config.topics.gps);
+  return topics;
+}
+
+std::string progressText(const RunStatistics& stats, const LioSamSystem& lio) {
+  const graph::GraphCounters g = lio.graphCounters();
+  return fmt::format("{} scans, {} keyframes, {} loops, {} GPS", stats.scans(),
+                     lio.counters().keyframes, g.loops.accepted, g.gps.added);
+}
+
+}  // namespace
 
 nlohmann::json runBag(const Config& config, const RunOptions& options,
                       const std::atomic<bool>* interrupt) {
   io::BagReader reader(options.bag);
-  std::vector<std::string> topics = {config.topics.point_cloud, config.topics.imu};
-  reader.selectTopics(topics);
+  reader.selectTopics(inputTopics(config, reader));
   RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
   LioSamSystem lio(config);
   RunStatistics stats;
@@ -48,14 +73,17 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
       lio.addImu(*imu);
     } else if (auto* scan = std::get_if<LidarScan>(&message->data)) {
       lio.addScan(*scan);
+    } else if (auto* fix = std::get_if<GpsFix>(&message->data)) {
+      lio.addGps(*fix);
     }
     consume(lio.process());
-    progress.update(stream_time, fmt::format("{} scans, {} keyframes", stats.scans(),
-                                             lio.counters().keyframes));
+    progress.update(stream_time, progressText(stats, lio));
   }
   if (!interrupted) consume(lio.process(/*flush=*/true));
-  progress.finish(fmt::format("{} scans, {} keyframes", stats.scans(), lio.counters().keyframes));
-  outputs.writeMaps(lio.keyframes(), config.output.map_leaf);
+  progress.finish(progressText(stats, lio));
+  outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
+  outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph(),
+                    config.output.map_leaf);
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json summary = stats.toJson();
@@ -70,6 +98,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   summary["odometry"] = countersToJson(lio.counters());
   summary["input"] = readStatsToJson(reader.stats());
   summary["imu"] = imuStatsToJson(lio.imu());
+  summary["graph"] = graphCountersToJson(lio.graphCounters());
   outputs.writeSummary(summary);
   return summary;
 }

@@ -1,4 +1,5 @@
-// End to end on a simulated recording: `liosam run` must be accurate and deterministic.
+// End to end on a simulated recording: `liosam run` must be accurate and deterministic, and
+// loop closures must remove the odometry's drift (paper Table II: LIO-odom vs LIO-SAM).
 #include "liosam/pipeline/offline_run.hpp"
 
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "liosam/eval/evaluate.hpp"
+#include "liosam/eval/loop_check.hpp"
+#include "liosam/output/g2o_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
 #include "liosam/sim/recording.hpp"
 #include "liosam/sim/scenario.hpp"
@@ -27,17 +30,26 @@ class OfflineRunTest : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = (std::filesystem::temp_directory_path() / "liosam_offline_run_test").string();
     std::filesystem::remove_all(dir_);
+    // Campus scaled to a 75 m loop (58 s, 578 scans) that ends where it started.
     sim::ScenarioOptions options;
     options.name = "campus";
-    options.duration = 25.0;
+    options.scale = 0.06;
     bag_ = sim::simulateToDirectory(sim::makeScenario(options), dir_ + "/sim").bag_path;
   }
-  static nlohmann::json run(const std::string& out) {
+  /// LIO-odom (GPS and loops off) unless `loops`.
+  static nlohmann::json run(const std::string& out, bool loops = false) {
     RunOptions options;
     options.bag = bag_;
     options.out_dir = dir_ + "/" + out;
     options.quiet = true;
-    return runBag(loadConfig(dir_ + "/sim/params.yaml"), options);
+    Config config = loadConfig(dir_ + "/sim/params.yaml");
+    config.gps.enable = false;
+    config.loop.enable = loops;
+    return runBag(config, options);
+  }
+  static eval::Result evaluate(const std::string& out) {
+    return eval::evaluate(readTrajectory(dir_ + "/sim/groundtruth.tum"),
+                          readTrajectory(dir_ + "/" + out + "/trajectory.tum"));
   }
   static std::string dir_, bag_;
 };
@@ -49,7 +61,8 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   const nlohmann::json second = run("run2");
   EXPECT_EQ(first["odometry"]["reinitializations"], 0);
   EXPECT_EQ(first["odometry"]["imu_only"], 0);
-  EXPECT_GT(first["scans"].get<int>(), 200);
+  EXPECT_GT(first["scans"].get<int>(), 550);
+  EXPECT_EQ(first["graph"]["loops"]["added"], 0);
 
   // Determinism: byte-identical trajectories and keyframes.
   const std::string a = slurp(dir_ + "/run1/trajectory.tum");
@@ -57,20 +70,44 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   EXPECT_EQ(a, slurp(dir_ + "/run2/trajectory.tum"));
   EXPECT_EQ(slurp(dir_ + "/run1/keyframes.tum"), slurp(dir_ + "/run2/keyframes.tum"));
 
-  // Accuracy against ground truth. Measured on this recording (25 s, 31 m, its start is
-  // degenerate for the first 4 s): ATE 0.035 m, end-to-end 0.18 m; the bounds leave about
-  // 2.3x margin.
-  const eval::Result r = eval::evaluate(readTrajectory(dir_ + "/sim/groundtruth.tum"),
-                                        readTrajectory(dir_ + "/run1/trajectory.tum"));
-  EXPECT_LT(r.ate_translation.rmse, 0.08);
-  EXPECT_LT(r.end_to_end, 0.4);
-  EXPECT_GT(r.path_length, 20.0);
+  // Accuracy against ground truth. Measured on this recording: ATE 0.052 m, end-to-end
+  // 0.17 m (0.23 % of 75 m); the bounds leave about 2x margin.
+  const eval::Result r = evaluate("run1");
+  EXPECT_LT(r.ate_translation.rmse, 0.10);
+  EXPECT_LT(r.end_to_end, 0.35);
+  EXPECT_GT(r.path_length, 70.0);
 
   // Outputs the issue asks for exist and are readable.
   for (const char* f : {"trajectory_kitti.txt", "trajectory_lidar.tum", "keyframes.tum",
                         "map_edges.pcd", "map_planes.pcd", "map_cloud.pcd", "graph.g2o",
                         "summary.json"})
     EXPECT_TRUE(std::filesystem::exists(dir_ + "/run1/" + f)) << f;
+}
+
+TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
+  if (!std::filesystem::exists(dir_ + "/run1/trajectory.tum")) run("run1");
+  const nlohmann::json summary = run("loops", /*loops=*/true);
+  const eval::Result odom = evaluate("run1");
+  const eval::Result sam = evaluate("loops");
+  EXPECT_GE(summary["graph"]["loops"]["added"].get<int>(), 1);
+  EXPECT_GE(summary["graph"]["corrections"].get<int>(), 1);
+  // Measured: end-to-end 0.17 m without loops, 0.0125 m with (14x); ATE 0.052 -> 0.013 m.
+  EXPECT_LT(sam.end_to_end * 5.0, odom.end_to_end);
+  EXPECT_LT(sam.end_to_end, 0.04);
+  EXPECT_LT(sam.ate_translation.rmse, odom.ate_translation.rmse);
+
+  // No wrong loop (issue #7: relative pose off by > 0.5 m or 2 deg from the truth).
+  std::vector<double> times;
+  for (const StampedPose& kf : readTrajectory(dir_ + "/loops/keyframes.tum")) times.push_back(kf.t);
+  const eval::LoopCheck loops = eval::checkLoops(readTrajectory(dir_ + "/sim/groundtruth.tum"),
+                                                 times, readG2o(dir_ + "/loops/graph.g2o"));
+  EXPECT_EQ(loops.loops, summary["graph"]["loops"]["added"].get<int>());
+  EXPECT_EQ(loops.wrong, 0) << "worst " << loops.worst_translation << " m, " << loops.worst_rotation << " deg";
+
+  // The online trajectory is what was estimated at the time; the corrected one differs.
+  EXPECT_NE(slurp(dir_ + "/loops/trajectory.tum"), slurp(dir_ + "/loops/trajectory_online.tum"));
+  EXPECT_EQ(readTrajectory(dir_ + "/loops/trajectory.tum").size(),
+            readTrajectory(dir_ + "/loops/trajectory_online.tum").size());
 }
 
 }  // namespace

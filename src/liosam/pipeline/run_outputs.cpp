@@ -21,10 +21,13 @@ std::string prepare(const std::string& dir) {
 }
 
 std::vector<MapPoint> worldMap(const std::vector<odometry::Keyframe>& keyframes,
-                               frontend::PointCloud odometry::Keyframe::*cloud, double leaf) {
+                               const std::vector<Pose>& poses,
+                               frontend::PointCloud odometry::Keyframe::*cloud, double leaf,
+                               const Pose& T_imu_lidar) {
   registration::PointCloud world;
-  for (const auto& kf : keyframes) {
-    const registration::PointCloud part = registration::transformCloud(kf.*cloud, kf.T_world_lidar);
+  for (std::size_t i = 0; i < keyframes.size() && i < poses.size(); ++i) {
+    const registration::PointCloud part =
+        registration::transformCloud(keyframes[i].*cloud, poses[i] * T_imu_lidar);
     world.insert(world.end(), part.begin(), part.end());
   }
   const registration::PointCloud down = registration::voxelDownsample(world, leaf);
@@ -38,37 +41,44 @@ std::vector<MapPoint> worldMap(const std::vector<odometry::Keyframe>& keyframes,
 
 RunOutputs::RunOutputs(const std::string& dir, const Pose& T_imu_lidar)
     : dir_(prepare(dir)), T_imu_lidar_(T_imu_lidar),
-      tum_(dir_ + "/trajectory.tum", TrajectoryFormat::Tum),
-      kitti_(dir_ + "/trajectory_kitti.txt", TrajectoryFormat::Kitti),
-      lidar_tum_(dir_ + "/trajectory_lidar.tum", TrajectoryFormat::Tum) {}
+      online_(dir_ + "/trajectory_online.tum", TrajectoryFormat::Tum) {
+  tum_.emplace(dir_ + "/trajectory.tum", TrajectoryFormat::Tum);
+  kitti_.emplace(dir_ + "/trajectory_kitti.txt", TrajectoryFormat::Kitti);
+  lidar_tum_.emplace(dir_ + "/trajectory_lidar.tum", TrajectoryFormat::Tum);
+}
 
 void RunOutputs::writeScan(const odometry::ScanResult& result) {
   const StampedPose body{result.stamp, result.T_world_imu_at_stamp};
-  tum_.write(body);
-  kitti_.write(body);
-  lidar_tum_.write({result.stamp, result.T_world_imu_at_stamp * T_imu_lidar_});
+  online_.write(body);
+  if (!tum_) return;  // the corrected trajectory is final
+  tum_->write(body);
+  kitti_->write(body);
+  lidar_tum_->write({result.stamp, result.T_world_imu_at_stamp * T_imu_lidar_});
 }
 
-void RunOutputs::writeMaps(const std::vector<odometry::Keyframe>& keyframes, double map_leaf) {
-  Trajectory poses;
-  PoseGraphExport graph;
-  for (std::size_t i = 0; i < keyframes.size(); ++i) {
-    poses.push_back({keyframes[i].t, keyframes[i].T_world_imu});
-    graph.vertices.push_back(keyframes[i].T_world_imu);
-    if (i > 0) {
-      GraphEdge e;
-      e.from = static_cast<int>(i - 1);
-      e.to = static_cast<int>(i);
-      e.relative = keyframes[i - 1].T_world_imu.inverse() * keyframes[i].T_world_imu;
-      e.information = keyframes[i].information;
-      graph.edges.push_back(e);
-    }
-  }
-  writeTrajectory(dir_ + "/keyframes.tum", poses, TrajectoryFormat::Tum);
+void RunOutputs::writeCorrectedTrajectory(const Trajectory& corrected) {
+  tum_.reset();
+  kitti_.reset();
+  lidar_tum_.reset();
+  Trajectory lidar = corrected;
+  for (auto& s : lidar) s.pose = s.pose * T_imu_lidar_;
+  writeTrajectory(dir_ + "/trajectory.tum", corrected, TrajectoryFormat::Tum);
+  writeTrajectory(dir_ + "/trajectory_kitti.txt", corrected, TrajectoryFormat::Kitti);
+  writeTrajectory(dir_ + "/trajectory_lidar.tum", lidar, TrajectoryFormat::Tum);
+}
+
+void RunOutputs::writeMaps(const std::vector<odometry::Keyframe>& keyframes,
+                           const std::vector<Pose>& poses, const PoseGraphExport& graph,
+                           double map_leaf) {
+  Trajectory stamped;
+  for (std::size_t i = 0; i < keyframes.size() && i < poses.size(); ++i)
+    stamped.push_back({keyframes[i].t, poses[i]});
+  writeTrajectory(dir_ + "/keyframes.tum", stamped, TrajectoryFormat::Tum);
   writeG2o(dir_ + "/graph.g2o", graph);
-  writePcd(dir_ + "/map_edges.pcd", worldMap(keyframes, &odometry::Keyframe::edges, map_leaf));
-  writePcd(dir_ + "/map_planes.pcd", worldMap(keyframes, &odometry::Keyframe::planes, map_leaf));
-  writePcd(dir_ + "/map_cloud.pcd", worldMap(keyframes, &odometry::Keyframe::cloud, map_leaf));
+  using K = odometry::Keyframe;
+  writePcd(dir_ + "/map_edges.pcd", worldMap(keyframes, poses, &K::edges, map_leaf, T_imu_lidar_));
+  writePcd(dir_ + "/map_planes.pcd", worldMap(keyframes, poses, &K::planes, map_leaf, T_imu_lidar_));
+  writePcd(dir_ + "/map_cloud.pcd", worldMap(keyframes, poses, &K::cloud, map_leaf, T_imu_lidar_));
 }
 
 void RunOutputs::writeSummary(const nlohmann::json& summary) {

@@ -67,7 +67,38 @@ nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer) {
           {"gaps", s.gaps},                 {"longest_gap_s", s.longest_gap}};
 }
 
+nlohmann::json graphCountersToJson(const graph::GraphCounters& c) {
+  nlohmann::json gps_rejected = nlohmann::json::object(), loop_rejected = nlohmann::json::object();
+  for (std::size_t i = 0; i < c.gps.rejected.size(); ++i)
+    gps_rejected[graph::toString(static_cast<graph::GpsRejection>(i))] = c.gps.rejected[i];
+  for (std::size_t i = 0; i < c.loops.rejected.size(); ++i)
+    loop_rejected[graph::toString(static_cast<graph::LoopRejection>(i))] = c.loops.rejected[i];
+  return {{"keyframes", c.keyframes},
+          {"solves", c.solves},
+          {"corrections", c.corrections},
+          {"gps",
+           {{"received", c.gps.received},
+            {"accepted", c.gps.accepted},
+            {"added", c.gps.added},
+            {"pending_alignment", c.gps_pending},
+            {"rejected", c.gps.rejectedTotal()},
+            {"rejected_by_reason", gps_rejected}}},
+          {"loops",
+           {{"searches", c.loops.checks},
+            {"distance_candidates", c.loops.distance_candidates},
+            {"scan_context_candidates", c.loops.scan_context_candidates},
+            {"added", c.loops.accepted},
+            {"rejected", c.loops.rejectedTotal()},
+            {"rejected_by_reason", loop_rejected}}}};
+}
+
 std::string formatSummary(const nlohmann::json& s) {
+  const auto graphLine = [](const nlohmann::json& g) {
+    return fmt::format("\nGPS factors: {} added, {} rejected; loop factors: {} added, {} rejected; {} corrections",
+                       g["gps"]["added"].get<std::size_t>(), g["gps"]["rejected"].get<std::size_t>(),
+                       g["loops"]["added"].get<std::size_t>(), g["loops"]["rejected"].get<std::size_t>(),
+                       g["corrections"].get<std::size_t>());
+  };
   const auto& total = s["ms_per_scan"]["total"];
   return fmt::format(
       "{} scans, {} keyframes in {:.1f} s: {:.1f}x real time, {:.2f} ms/scan median "
@@ -75,7 +106,8 @@ std::string formatSummary(const nlohmann::json& s) {
       s["scans"].get<std::size_t>(), s["odometry"]["keyframes"].get<std::size_t>(),
       s["wall_seconds"].get<double>(), s["real_time_factor"].get<double>(),
       total["median"].get<double>(), total["p99"].get<double>(), s["peak_rss_mib"].get<double>(),
-      s["interrupted"].get<bool>() ? " (interrupted: outputs cover the part processed)" : "");
+      s["interrupted"].get<bool>() ? " (interrupted: outputs cover the part processed)" : "") +
+         (s.contains("graph") ? graphLine(s["graph"]) : std::string());
 }
 
 }  // namespace liosam::pipeline

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "liosam/graph/global_graph.hpp"
 #include "liosam/imu/imu_buffer.hpp"
 #include "liosam/io/bag_reader.hpp"
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
@@ -28,6 +29,7 @@ class RunStatistics {
 nlohmann::json countersToJson(const odometry::OdometryCounters& counters);
 nlohmann::json readStatsToJson(const io::ReadStats& stats);
 nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer);
+nlohmann::json graphCountersToJson(const graph::GraphCounters& counters);
 
 /// A few lines for the terminal at the end of a run.
 std::string formatSummary(const nlohmann::json& summary);
