@@ -46,7 +46,10 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
       const int ep = ring.begin + n * (s + 1) / sectors.sectors;
       order.clear();  // edge candidates, sharpest first
       for (int i = sp; i < ep; ++i) {
-        if (curvature[i] > config.edge_threshold && !picked[i] && !grazing[i]) order.push_back(i);
+        if (curvature[i] > config.edge_threshold && !picked[i] && !grazing[i] &&
+            smoothnessPeak(scan, ring, curvature, i, smoothness)) {
+          order.push_back(i);
+        }
       }
       std::sort(order.begin(), order.end(), [&](int a, int b) {
         return curvature[a] != curvature[b] ? curvature[a] > curvature[b] : a < b;

@@ -2,11 +2,12 @@
 // LOAM / LIO-SAM feature selection on a spinning lidar's range image. Each ring (a closed
 // loop, see smoothness.hpp) is split into 6 equal sectors (by point count). In each, the
 // reliable points of largest smoothness above edge_threshold that do not graze their
-// surface become edges (at most 20 per sector, sharpest first), and each picked edge
-// suppresses its neighbours (up to 5 each side, stopping at a gap > 10 columns). Every
-// other reliable point with a smoothness window and smoothness below surf_threshold is a
-// planar point (grazing ones included: their noise lies mostly within the plane); the
-// planar points are voxel-downsampled with leaf odometry_surf_leaf.
+// surface and are smoothness peaks on their surface piece (smoothnessPeak) become edges
+// (at most 20 per sector, sharpest first), and each picked edge suppresses its neighbours
+// (up to 5 each side, stopping at a gap > 10 columns). Every other reliable point with a
+// smoothness window and smoothness below surf_threshold is a planar point (grazing ones
+// included: their noise lies mostly within the plane); the planar points are
+// voxel-downsampled with leaf odometry_surf_leaf.
 #include "liosam/core/config.hpp"
 #include "liosam/frontend/point_cloud.hpp"
 #include "liosam/frontend/projection.hpp"

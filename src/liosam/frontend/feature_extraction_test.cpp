@@ -1,5 +1,7 @@
 #include "liosam/frontend/feature_extraction.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "liosam/frontend/test_scene.hpp"
@@ -77,6 +79,34 @@ TEST(ExtractRingFeatures, AtMostTwentyEdgesPerSectorAndNeighboursSuppressed) {
   capped.max_edges_per_sector = 5;
   EXPECT_EQ(extractRingFeatures(scan, points, FeatureConfig{}, smoothness, capped).edges.size(),
             6u * 5u);
+}
+
+TEST(ExtractRingFeatures, TheSilhouetteInTheNextSectorIsNotReplacedByItsNeighbour) {
+  // 120 points, 6 sectors of 20: an object at 10 m over points 10..20 in front of a
+  // background at 30 m. Its right silhouette, 20, opens sector 1; sector 0 (picked first)
+  // holds 15..19, which owe their smoothness to the same jump. Only 20 may be the edge.
+  ProjectedScan scan;
+  scan.rows = 1;
+  scan.columns = 120;
+  PointCloud points;
+  for (int i = 0; i < 120; ++i) {
+    ProjectedPoint p;
+    p.range = i >= 10 && i <= 20 ? 10.f : 30.f;
+    p.column = i;
+    const float azimuth = 2.f * static_cast<float>(M_PI) * static_cast<float>(i) / 120.f;
+    p.xyz = p.range * Eigen::Vector3f(std::cos(azimuth), std::sin(azimuth), 0.f);
+    scan.points.push_back(p);
+    points.push_back(p.xyz);
+  }
+  scan.row_begin = {0, 120};
+  const FeatureSet f = extractRingFeatures(scan, points, FeatureConfig{});
+  std::vector<int> picked;
+  for (const auto& p : f.edges) {
+    const double azimuth = std::atan2(p.y(), p.x());
+    picked.push_back(static_cast<int>(std::lround(azimuth / (2.0 * M_PI) * 120.0) + 120) % 120);
+  }
+  std::sort(picked.begin(), picked.end());
+  EXPECT_EQ(picked, (std::vector<int>{10, 20}));  // both silhouettes, nothing beside them
 }
 
 }  // namespace

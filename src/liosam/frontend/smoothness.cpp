@@ -6,6 +6,23 @@
 
 namespace liosam::frontend {
 
+int surfaceRun(const ProjectedScan& scan, const Ring& ring, int i, const SmoothnessParams& params,
+               int direction) {
+  const auto& pts = scan.points;
+  int n = 0;
+  for (int last = i; n < params.half_window && n + 1 < ring.size(); ++n) {
+    const int k = ring.step(last, direction);
+    const int from = direction > 0 ? last : k, to = direction > 0 ? k : last;
+    if (columnGap(pts[from].column, pts[to].column, scan.columns) >=
+            params.occlusion_max_column_gap ||
+        std::abs(pts[k].range - pts[last].range) > params.occlusion_depth) {
+      break;
+    }
+    last = k;
+  }
+  return n;
+}
+
 std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessParams& params) {
   const int w = params.half_window;
   const auto& pts = scan.points;
@@ -59,12 +76,17 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
           params.occlusion_max_column_gap) {
         continue;
       }
-      // Up to w + 1 points on the far side, as long as they are behind the near point.
+      // Up to w + 1 points on the far side, as long as they are behind the near point:
+      // by more than the jump, or at all while the far surface continues.
       const auto markBehind = [&](int far, int direction, float near_range) {
+        float previous = pts[far].range;
         for (int k = 0; k <= w; ++k) {
           const int j = ring.step(far, direction * k);
-          if (!(pts[j].range - near_range > params.occlusion_depth)) break;
+          const float behind = pts[j].range - near_range;
+          const bool continues = std::abs(pts[j].range - previous) <= params.occlusion_depth;
+          if (!(behind > params.occlusion_depth || (behind > 0.f && continues))) break;
           bad[j] = 1;
+          previous = pts[j].range;
         }
       };
       if (pts[i].range - pts[next].range > params.occlusion_depth) {
@@ -73,7 +95,8 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
         markBehind(next, 1, pts[i].range);
       }
     }
-    // Scattered returns (foliage): depth jumps back and forth inside the window.
+    // Scattered returns (foliage): depth jumps back and forth inside the window, for
+    // points on a surface piece shorter than w + 1 points.
     std::vector<std::int8_t> jump(ring.size());  // sign of the jump to the next point
     for (int i = ring.begin; i < ring.end; ++i) {
       const float d = pts[ring.step(i, 1)].range - pts[i].range;
@@ -87,7 +110,10 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
         reversals += last != 0 && j != last;
         last = j;
       }
-      if (reversals >= params.max_window_reversals) bad[i] = 1;
+      if (reversals >= params.max_window_reversals &&
+          surfaceRun(scan, ring, i, params, -1) + surfaceRun(scan, ring, i, params, 1) < w) {
+        bad[i] = 1;
+      }
     }
     for (int i = ring.begin; i < ring.end; ++i) {
       const float limit = params.parallel_ratio * pts[i].range;
@@ -146,6 +172,18 @@ std::vector<std::uint8_t> grazingPoints(const ProjectedScan& scan,
     if ((v & kNearAlong) || (single && (v & kFarAlong))) grazing[i] = 1;
   }
   return grazing;
+}
+
+bool smoothnessPeak(const ProjectedScan& scan, const Ring& ring,
+                    const std::vector<float>& curvature, int i, const SmoothnessParams& params) {
+  if (curvature[i] < 0.f) return false;
+  for (int direction : {-1, 1}) {
+    const int n = surfaceRun(scan, ring, i, params, direction);
+    for (int k = 1; k <= n; ++k) {
+      if (curvature[ring.step(i, direction * k)] > curvature[i]) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace liosam::frontend

@@ -37,6 +37,12 @@ struct SmoothnessParams {
   double min_incidence_deg = 15.0;  // grazing below this angle between beam and surface
 };
 
+/// Points from i along the ring in `direction` (-1 or +1) on the same surface piece as i,
+/// at most half_window: the walk stops before a column gap of occlusion_max_column_gap or
+/// more, or a depth jump > occlusion_depth between consecutive points.
+int surfaceRun(const ProjectedScan& scan, const Ring& ring, int i, const SmoothnessParams& params,
+               int direction);
+
 /// c_i = (sum_{j=-w..w, j!=0} r_(i+j) - 2w r_i)^2 (ranges in m). The window does not
 /// cross a gap of occlusion_max_column_gap columns or more (no returns: sky, or a dropout)
 /// to take points from an unrelated part of the scene: near a gap both sides use the m < w
@@ -47,15 +53,28 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
 /// 1 for points that must not become features: on a ring too short for a window; on the
 /// far side of a depth jump > occlusion_depth between neighbours fewer than
 /// occlusion_max_column_gap columns apart (up to w + 1 points behind the jump, as long as
-/// they are still more than occlusion_depth behind the near point, so a steep surface
-/// before the jump does not spill the mark onto the foreground: they may be occluded in
-/// the next scan); on a surface nearly parallel to the beam (both neighbours' ranges
-/// differ by > parallel_ratio * range); or among scattered returns such as foliage (the
-/// depth jumps > occlusion_depth between consecutive points of the window change direction
-/// at least max_window_reversals times; a pole in front of a wall changes it once, a
-/// steep surface not at all).
+/// they are more than occlusion_depth behind the near point, or behind it at all and
+/// without a depth jump from the previous marked point: a far surface sloping towards the
+/// sensor stays marked, while a steep surface before the jump does not spill the mark onto
+/// the foreground; they may be occluded in the next scan, and their smoothness comes from
+/// the near points in their window); on a surface nearly parallel to the beam (both
+/// neighbours' ranges differ by > parallel_ratio * range); or among scattered returns such
+/// as foliage (on a surface piece shorter than w + 1 points, the depth jumps >
+/// occlusion_depth between consecutive points of the window change direction at least
+/// max_window_reversals times; a pole in front of a wall changes it once, a steep surface
+/// not at all, and a building next to foliage is a long surface piece: its silhouette
+/// point stays an edge candidate).
 std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
                                            const SmoothnessParams& params = {});
+
+/// Whether point i of `ring` has a smoothness and no point of its surface piece within
+/// half_window along the ring (see surfaceRun) is sharper. Only such peaks may become
+/// edges: a point next to a sharper one (a corner sample, or a silhouette point) owes its
+/// smoothness to that feature, and picking it when the sharper point is rejected
+/// (grazing, occlusion, foliage) or sits in the next sector would place the edge cells off.
+bool smoothnessPeak(const ProjectedScan& scan, const Ring& ring,
+                    const std::vector<float>& curvature, int i,
+                    const SmoothnessParams& params = {});
 
 /// 1 for points where the beam grazes the surface, as on distant ground or a wall seen
 /// edge-on: a neighbour in the range image lies within min_incidence_deg of the point's

@@ -91,6 +91,43 @@ TEST(UnreliablePoints, MarksScatteredReturns) {
   EXPECT_EQ(unreliablePoints(ring(pole))[20], 0);
 }
 
+TEST(UnreliablePoints, TheOcclusionMarkFollowsAFarSurfaceSlopingTowardsTheSensor) {
+  // A trunk (10 m, from index 20) in front of a wall whose range falls towards it: the
+  // wall points before the jump are less than occlusion_depth behind the trunk, yet on the
+  // occluded side of it.
+  std::vector<float> ranges(40, 10.f);
+  // The wall: 9.4 m at 0 to 10.35 m at 19.
+  for (int i = 0; i < 20; ++i) ranges[i] = 10.35f - 0.05f * static_cast<float>(19 - i);
+  const std::vector<std::uint8_t> bad = unreliablePoints(ring(ranges));
+  for (int i = 14; i <= 19; ++i) EXPECT_EQ(bad[i], 1) << i;  // 19 is 0.35 m behind, 14 0.1 m
+  EXPECT_EQ(bad[13], 0);
+  for (int i = 20; i < 26; ++i) EXPECT_EQ(bad[i], 0) << i;
+}
+
+TEST(UnreliablePoints, ASurfaceNextToFoliageIsNotScattered) {
+  std::vector<float> ranges(40, 10.f);
+  for (int i = 20; i < 40; ++i) ranges[i] = i % 2 == 0 ? 30.f : 31.f;  // foliage behind 20..39
+  const std::vector<std::uint8_t> bad = unreliablePoints(ring(ranges));
+  EXPECT_EQ(bad[25], 1);
+  for (int i = 3; i < 20; ++i) EXPECT_EQ(bad[i], 0) << i;  // the silhouette point 19 too
+}
+
+TEST(SmoothnessPeaks, OnlyTheSharpestPointOfASurfacePieceWindow) {
+  std::vector<float> ranges(60, 10.f);
+  for (int i = 30; i < 60; ++i) ranges[i] = 20.f;  // silhouettes at 29 / 30 and 59 / 0
+  ranges[15] = 9.8f;                                // a kink at 15 (0.2 m: same surface)
+  const ProjectedScan scan = ring(ranges);
+  const std::vector<float> c = ringCurvature(scan);
+  const Ring whole{0, 60};
+  const auto peak = [&](int i) { return smoothnessPeak(scan, whole, c, i); };
+  EXPECT_TRUE(peak(15));
+  for (int i : {14, 16, 20}) EXPECT_FALSE(peak(i)) << i;  // they see the kink
+  EXPECT_TRUE(peak(29));  // near side of the jump: sharpest of 24..29
+  for (int i = 25; i < 29; ++i) EXPECT_FALSE(peak(i)) << i;
+  EXPECT_TRUE(peak(30));  // the far side is another surface piece
+  EXPECT_TRUE(peak(45));  // flat: no sharper neighbour (ties stay peaks)
+}
+
 TEST(UnreliablePoints, IgnoresJumpsAcrossWideColumnGaps) {
   std::vector<float> ranges(40, 5.f);
   for (int i = 20; i < 40; ++i) ranges[i] = 8.f;
