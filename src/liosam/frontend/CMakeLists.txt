@@ -27,7 +27,7 @@ liosam_test(frontend_test
 
 # On simulated scans; the simulated IMU is integrated with the IMU layer's propagation.
 liosam_test(frontend_sim_test
-  SOURCES front_end_sim_test.cpp
+  SOURCES front_end_sim_test.cpp feature_quality_sim_test.cpp sim_feature_truth.cpp
   DEPS liosam_frontend liosam_sim liosam_imu)
 
 liosam_benchmark(frontend_benchmark

@@ -1,6 +1,7 @@
 // Front end on simulated scans (liosam_sim): de-skew of a fast-turning, moving scan with the
 // true and the IMU-propagated motion (liosam_imu), ring/time inference for clouds without
-// those fields, and feature quality against the simulator's surface classification.
+// those fields, and feature quality on that scan (sim_feature_truth.hpp; more scans in
+// feature_quality_sim_test.cpp).
 #include <algorithm>
 #include <iostream>
 #include <random>
@@ -10,6 +11,7 @@
 
 #include "liosam/frontend/front_end.hpp"
 #include "liosam/frontend/ring_time_inference.hpp"
+#include "liosam/frontend/sim_feature_truth.hpp"
 #include "liosam/imu/imu_buffer.hpp"
 #include "liosam/imu/propagation.hpp"
 #include "liosam/sim/imu_simulator.hpp"
@@ -129,101 +131,19 @@ TEST(FrontEndSim, DeskewWithTrueAndImuMotionAgreesWithTheWorld) {
   EXPECT_LE(d_imu, 3.0 * noise);
 }
 
-/// Edges on simulated edges or poles, planes on planes or the ground. The simulator calls a
-/// point an edge within World::kEdgeMargin (5 cm) of a box edge; a lidar cannot place an
-/// edge better than its sampling, so an edge feature also counts within two range-image
-/// cells (2 x range x 2 pi / Horizon_SCAN: the edge lies between two samples and the
-/// smoothness peak may sit one sample off) of a box edge. Both shares are reported.
-struct FeatureQuality {
-  std::size_t edges = 0, edges_strict = 0, edges_ok = 0;
-  std::size_t planes = 0, planes_ok = 0;
-  void add(const FeatureQuality& o) {
-    edges += o.edges;
-    edges_strict += o.edges_strict;
-    edges_ok += o.edges_ok;
-    planes += o.planes;
-    planes_ok += o.planes_ok;
-  }
-  double edgeShare() const { return static_cast<double>(edges_ok) / std::max<std::size_t>(edges, 1); }
-  double strictShare() const {
-    return static_cast<double>(edges_strict) / std::max<std::size_t>(edges, 1);
-  }
-  double planeShare() const {
-    return static_cast<double>(planes_ok) / std::max<std::size_t>(planes, 1);
-  }
-};
-
-FeatureQuality featureQuality(const sim::World& world, const Features& features, const Pose& T,
-                              int horizon_scan) {
-  FeatureQuality q;
-  q.edges = features.edges.size();
-  q.planes = features.planes.size();
-  for (const auto& p : features.edges) {
-    const Vec3 w = T * p.cast<double>();
-    const sim::SurfaceKind kind = world.nearestSurface(w).kind;
-    const bool strict = kind == sim::SurfaceKind::Edge || kind == sim::SurfaceKind::Pole;
-    const double cell = p.norm() * 2.0 * M_PI / horizon_scan;
-    q.edges_strict += strict;
-    q.edges_ok += strict || world.distanceToEdge(w) <= sim::World::kEdgeMargin + 2.0 * cell;
-  }
-  for (const auto& p : features.planes) {
-    const sim::SurfaceKind kind = world.nearestSurface(T * p.cast<double>()).kind;
-    q.planes_ok += kind == sim::SurfaceKind::Plane || kind == sim::SurfaceKind::Ground;
-  }
-  return q;
-}
-
-void report(const std::string& what, const FeatureQuality& q) {
-  std::cout << what << ": " << q.edges << " edges, " << 100 * q.edgeShare()
-            << " % on edges/poles (" << 100 * q.strictShare() << " % within the simulator's "
-            << "5 cm); " << q.planes << " planes, " << 100 * q.planeShare()
-            << " % on planes/ground\n";
-}
-
 TEST(FrontEndSim, EdgesOnSimulatedEdgesAndPlanesOnPlanes) {
   const FastTurn& f = fastTurn();
   const Config config;
   const FrontEndResult r =
       processScan(f.scan, f.truePoses(), f.scenario.T_imu_lidar, config, std::nullopt);
-  const FeatureQuality q = featureQuality(f.scenario.world, r.features,
-                                          f.lidarPose(r.scan_end_time), config.lidar.horizon_scan);
-  report("fast turn", q);
+  const test::FeatureQuality q =
+      test::featureQuality(f.scenario.world, f.scenario.lidar.range_noise,
+                           f.lidarPose(r.scan_end_time), f.scan, r, config);
+  test::report("fast turn", q);
   EXPECT_GE(q.edges, 50u);
   EXPECT_GE(q.planes, 500u);
   EXPECT_GE(q.edgeShare(), 0.9);
   EXPECT_GE(q.planeShare(), 0.9);
-}
-
-TEST(FrontEndSim, EdgesAndPlanesAlongTheCampusAndWalkingPaths) {
-  const Config config;
-  FeatureQuality total;
-  for (const char* name : {"campus", "walking"}) {
-    sim::ScenarioOptions options;
-    options.name = name;
-    options.duration = 26.0;
-    options.seed = 5;
-    const sim::Scenario sc = sim::makeScenario(options);
-    for (double dt : {4.0, 11.0, 18.0, 25.0}) {
-      const double stamp = sc.start_time + dt;
-      const LidarScan scan = sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar,
-                                               stamp, static_cast<std::uint64_t>(dt));
-      Trajectory poses;
-      for (double t = stamp - 0.01; t <= stamp + 0.11; t += 0.005) {
-        poses.push_back({t, sc.trajectory.pose(t)});
-      }
-      const FrontEndResult r = processScan(scan, poses, sc.T_imu_lidar, config, std::nullopt);
-      const FeatureQuality q =
-          featureQuality(sc.world, r.features, sc.trajectory.pose(r.scan_end_time) * sc.T_imu_lidar,
-                         config.lidar.horizon_scan);
-      report(std::string(name) + " t+" + std::to_string(static_cast<int>(dt)), q);
-      EXPECT_GE(q.edges, static_cast<std::size_t>(config.features.edge_min_valid));
-      EXPECT_GE(q.planes, static_cast<std::size_t>(config.features.surf_min_valid));
-      total.add(q);
-    }
-  }
-  report("all 8 scans", total);
-  EXPECT_GE(total.edgeShare(), 0.9);
-  EXPECT_GE(total.planeShare(), 0.9);
 }
 
 /// Share of points whose inferred ring equals the truth and time is within 0.1 ms (two
