@@ -32,11 +32,14 @@ struct DemoArgs {
 
 void addDemoCommand(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
+  // The campus walk shrunk to a 75 m loop (58 s) that returns to its start: the loop
+  // closure has something to close.
   args->scenario.name = "campus";
-  args->scenario.duration = 60.0;
+  args->scenario.scale = 0.06;
   CLI::App* cmd = app.add_subcommand("demo", "Simulate a short scenario, run it and evaluate it");
   cmd->add_option("--scenario,-s", args->scenario.name, "scenario to simulate");
-  cmd->add_option("--duration,-d", args->scenario.duration, "seconds to simulate");
+  cmd->add_option("--duration,-d", args->scenario.duration, "seconds to simulate (0 = the whole path)");
+  cmd->add_option("--scale", args->scenario.scale, "shrink the scenario's path (0, 1]");
   cmd->add_option("--seed", args->scenario.seed, "world and noise seed");
   cmd->add_option("--out,-o", args->out, "output folder");
   cmd->add_flag("--quiet,-q", args->quiet, "no progress bar");
@@ -44,8 +47,9 @@ void addDemoCommand(CLI::App& app) {
     guarded([&] {
       const std::string sim_dir = args->out + "/sim";
       const std::string run_dir = args->out + "/run";
-      fmt::print("1/3 simulating '{}' ({:.0f} s) into {}\n", args->scenario.name,
-                 args->scenario.duration, sim_dir);
+      fmt::print("1/3 simulating '{}' (scale {:g}{}) into {}\n", args->scenario.name, args->scenario.scale,
+                 args->scenario.duration > 0.0 ? fmt::format(", {:.0f} s", args->scenario.duration) : "",
+                 sim_dir);
       const sim::Scenario scenario = sim::makeScenario(args->scenario);
       const sim::RecordingSummary recording = sim::simulateToDirectory(scenario, sim_dir);
 
