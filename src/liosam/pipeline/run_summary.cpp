@@ -93,11 +93,23 @@ nlohmann::json graphCountersToJson(const graph::GraphCounters& c) {
 }
 
 std::string formatSummary(const nlohmann::json& s) {
-  const auto graphLine = [](const nlohmann::json& g) {
-    return fmt::format("\nGPS factors: {} added, {} rejected; loop factors: {} added, {} rejected; {} corrections",
-                       g["gps"]["added"].get<std::size_t>(), g["gps"]["rejected"].get<std::size_t>(),
-                       g["loops"]["added"].get<std::size_t>(), g["loops"]["rejected"].get<std::size_t>(),
-                       g["corrections"].get<std::size_t>());
+  const auto reasons = [](const nlohmann::json& by_reason) {
+    std::string text;
+    for (const auto& [reason, count] : by_reason.items())
+      if (count.get<std::size_t>() > 0) text += fmt::format("{}{} {}", text.empty() ? "" : ", ", reason, count.get<std::size_t>());
+    return text.empty() ? text : " (" + text + ")";
+  };
+  const auto graphLine = [&](const nlohmann::json& g) {
+    const auto& gps = g["gps"];
+    const auto& loops = g["loops"];
+    return fmt::format(
+        "\nGPS: {} fixes, {} factors added, {} not added{}\nloops: {} candidates, {} factors added, {} rejected{}; "
+        "{} graph corrections",
+        gps["received"].get<std::size_t>(), gps["added"].get<std::size_t>(), gps["rejected"].get<std::size_t>(),
+        reasons(gps["rejected_by_reason"]),
+        loops["distance_candidates"].get<std::size_t>() + loops["scan_context_candidates"].get<std::size_t>(),
+        loops["added"].get<std::size_t>(), loops["rejected"].get<std::size_t>(),
+        reasons(loops["rejected_by_reason"]), g["corrections"].get<std::size_t>());
   };
   const auto& total = s["ms_per_scan"]["total"];
   return fmt::format(
