@@ -8,10 +8,11 @@ endif()
 find_path(LIOSAM_STD_SRVS_INCLUDE std_srvs/Trigger.h)
 find_path(LIOSAM_STD_MSGS_INCLUDE std_msgs/Float64.h)
 find_path(LIOSAM_GEOMETRY_MSGS_INCLUDE geometry_msgs/TransformStamped.h)
+find_path(LIOSAM_VISUALIZATION_MSGS_INCLUDE visualization_msgs/MarkerArray.h)
 if(NOT LIOSAM_ROSNODE_FOUND OR NOT LIOSAM_STD_SRVS_INCLUDE OR NOT LIOSAM_STD_MSGS_INCLUDE
-   OR NOT LIOSAM_GEOMETRY_MSGS_INCLUDE)
+   OR NOT LIOSAM_GEOMETRY_MSGS_INCLUDE OR NOT LIOSAM_VISUALIZATION_MSGS_INCLUDE)
   message(STATUS "liosam_node not built: needs libroscpp-dev, libtf2-ros-dev, libstd-srvs-dev, "
-                 "libstd-msgs-dev and libgeometry-msgs-dev")
+                 "libstd-msgs-dev, libgeometry-msgs-dev and libvisualization-msgs-dev")
   return()
 endif()
 message(STATUS "liosam_node: building the ROS1 node")
@@ -20,8 +21,10 @@ set(NODE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/liosam/node)
 
 # Everything of the node that can be tested without a ROS master.
 add_library(liosam_node_core STATIC
-  ${NODE_DIR}/imu_gate.cpp
+  ${NODE_DIR}/measurement_gate.cpp
   ${NODE_DIR}/input_queue.cpp
+  ${NODE_DIR}/gps_message.cpp
+  ${NODE_DIR}/loop_markers.cpp
   ${NODE_DIR}/online_estimator.cpp
   ${NODE_DIR}/keyframe_store.cpp
   ${NODE_DIR}/map_clouds.cpp
@@ -29,6 +32,8 @@ add_library(liosam_node_core STATIC
   ${NODE_DIR}/lag_stats.cpp
   ${NODE_DIR}/xmlrpc_yaml.cpp)
 target_include_directories(liosam_node_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(liosam_node_core SYSTEM PUBLIC ${LIOSAM_GEOMETRY_MSGS_INCLUDE}
+  ${LIOSAM_VISUALIZATION_MSGS_INCLUDE})
 target_link_libraries(liosam_node_core PUBLIC liosam PkgConfig::LIOSAM_ROSNODE yaml-cpp)
 target_compile_options(liosam_node_core PRIVATE -Wall -Wextra)
 
@@ -51,9 +56,10 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${CMAKE_CURRENT_BINARY_DIR}/config
 
 if(LIOSAM_BUILD_TESTS)
   liosam_test(node_core_test
-    SOURCES ${NODE_DIR}/imu_gate_test.cpp ${NODE_DIR}/input_queue_test.cpp ${NODE_DIR}/online_estimator_test.cpp
+    SOURCES ${NODE_DIR}/measurement_gate_test.cpp ${NODE_DIR}/input_queue_test.cpp ${NODE_DIR}/online_estimator_test.cpp
       ${NODE_DIR}/map_saver_test.cpp ${NODE_DIR}/lag_stats_test.cpp
-      ${NODE_DIR}/xmlrpc_yaml_test.cpp
+      ${NODE_DIR}/xmlrpc_yaml_test.cpp ${NODE_DIR}/gps_message_test.cpp ${NODE_DIR}/loop_markers_test.cpp
+      ${NODE_DIR}/keyframe_store_test.cpp
     DEPS liosam_node_core liosam_sim)
   # A ROS master, the node and `rosbag play` at 1x and 4x on a simulated campus bag
   # (needs python3-rosbag, python3-rosmaster, python3-rospy and the Python message packages).

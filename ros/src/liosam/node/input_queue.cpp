@@ -9,16 +9,21 @@ InputQueue::InputQueue(std::size_t max_scans) : max_scans_(max_scans) {
   if (max_scans_ == 0) throw std::invalid_argument("InputQueue: max_scans must be >= 1");
 }
 
-void InputQueue::pushImu(const ImuSample& sample) {
+void InputQueue::pushMeasurement(QueueItem item, std::size_t InputQueueStats::*counter) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_) return;
-    items_.emplace_back(sample);
-    ++stats_.imu_in;
-    stats_.max_imu_waiting = std::max(stats_.max_imu_waiting, items_.size() - scans_waiting_);
+    items_.push_back(std::move(item));
+    ++(stats_.*counter);
+    stats_.max_measurements_waiting =
+        std::max(stats_.max_measurements_waiting, items_.size() - scans_waiting_);
   }
   ready_.notify_one();
 }
+
+void InputQueue::pushImu(const ImuSample& sample) { pushMeasurement(sample, &InputQueueStats::imu_in); }
+
+void InputQueue::pushGps(const GpsFix& fix) { pushMeasurement(fix, &InputQueueStats::gps_in); }
 
 std::optional<double> InputQueue::pushScan(QueuedScan scan) {
   std::optional<double> dropped;

@@ -22,7 +22,14 @@ QueuedScan scanAt(double t) {
 
 double stampOf(const QueueItem& item) {
   if (const auto* imu = std::get_if<ImuSample>(&item)) return imu->t;
+  if (const auto* fix = std::get_if<GpsFix>(&item)) return fix->t;
   return std::get<QueuedScan>(item).scan.stamp;
+}
+
+GpsFix fixAt(double t) {
+  GpsFix f;
+  f.t = t;
+  return f;
 }
 
 TEST(InputQueue, DeliversInArrivalOrderAcrossKinds) {
@@ -36,10 +43,11 @@ TEST(InputQueue, DeliversInArrivalOrderAcrossKinds) {
   EXPECT_EQ(stamps, (std::vector<double>{0.0, 0.05, 0.01}));
 }
 
-TEST(InputQueue, DropsOldestWaitingScanNeverImu) {
+TEST(InputQueue, DropsOldestWaitingScanNeverImuOrGps) {
   InputQueue queue(2);
   for (int k = 0; k < 5; ++k) {
     queue.pushImu(imuAt(k * 0.1));
+    queue.pushGps(fixAt(k * 0.1));
     const auto dropped = queue.pushScan(scanAt(k * 0.1 + 0.05));
     if (k < 2) {
       EXPECT_FALSE(dropped);
@@ -49,18 +57,22 @@ TEST(InputQueue, DropsOldestWaitingScanNeverImu) {
     }
   }
   queue.close();
-  std::vector<double> imu, scans;
+  std::vector<double> imu, gps, scans;
   while (auto item = queue.pop()) {
-    (std::holds_alternative<ImuSample>(*item) ? imu : scans).push_back(stampOf(*item));
+    if (std::holds_alternative<ImuSample>(*item)) imu.push_back(stampOf(*item));
+    if (std::holds_alternative<GpsFix>(*item)) gps.push_back(stampOf(*item));
+    if (std::holds_alternative<QueuedScan>(*item)) scans.push_back(stampOf(*item));
   }
   EXPECT_EQ(imu.size(), 5u);
+  EXPECT_EQ(gps.size(), 5u);
   EXPECT_EQ(scans, (std::vector<double>{3 * 0.1 + 0.05, 4 * 0.1 + 0.05}));  // the two newest
   const InputQueueStats stats = queue.stats();
   EXPECT_EQ(stats.imu_in, 5u);
+  EXPECT_EQ(stats.gps_in, 5u);
   EXPECT_EQ(stats.scans_in, 5u);
   EXPECT_EQ(stats.scans_dropped, 3u);
   EXPECT_EQ(stats.max_scans_waiting, 2u);
-  EXPECT_EQ(stats.max_imu_waiting, 5u);
+  EXPECT_EQ(stats.max_measurements_waiting, 10u);
 }
 
 TEST(InputQueue, PoppedScansFreeTheirSlot) {

@@ -2,7 +2,7 @@
 // A thread-safe copy of the estimator's keyframes for the threads that publish maps and save
 // them, so they never touch the estimator's own data. Clouds are copied once per keyframe and
 // shared (immutable) between snapshots; poses are refreshed on every update, so a correction
-// of earlier keyframes (loop closure) reaches the maps.
+// of earlier keyframes (loop closure, GPS) reaches the path and the maps.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -30,7 +30,9 @@ using KeyframeSnapshot = std::vector<StoredKeyframe>;
 class KeyframeStore {
  public:
   /// Stores keyframes not seen yet and refreshes all poses; true when anything changed.
-  bool update(const std::vector<odometry::Keyframe>& keyframes);
+  /// Keyframe i is placed at `poses[i]` (T_world_imu, the global graph's estimate, as the
+  /// offline run saves its maps). Throws std::invalid_argument when the sizes differ.
+  bool update(const std::vector<odometry::Keyframe>& keyframes, const std::vector<Pose>& poses);
   KeyframeSnapshot snapshot() const;
   /// Incremented by every update that changed something.
   std::uint64_t version() const;

@@ -1,33 +1,53 @@
-#include "liosam/node/imu_gate.hpp"
+#include "liosam/node/measurement_gate.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace liosam::node {
+namespace {
 
-void ImuGate::push(const ImuSample& sample, std::vector<ImuSample>& release) {
-  held_.push_back(sample);
-  while (!held_.empty() && (held_.front().t <= horizon_ || held_.front().t < sample.t - max_hold_)) {
-    release.push_back(held_.front());
-    held_.pop_front();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+double stampOf(const Measurement& m) {
+  return std::visit([](const auto& v) { return v.t; }, m);
+}
+
+void MeasurementGate::push(const Measurement& m, std::vector<Measurement>& release) {
+  const double t = stampOf(m);
+  if (std::holds_alternative<GpsFix>(m)) {
+    if (t < released_) ++late_gps_;
+  } else {
+    newest_imu_ = std::max(newest_imu_, t);
   }
+  // After every held measurement stamped at or before it; IMU samples usually go last.
+  auto at = held_.end();
+  while (at != held_.begin() && stampOf(*std::prev(at)) > t) --at;
+  held_.insert(at, m);
+  releaseSafe(release);
 }
 
-void ImuGate::beforeScan(double scan_stamp, std::vector<ImuSample>& release) {
-  releaseUpTo(scan_stamp, release);
+void MeasurementGate::beforeScan(double scan_stamp, std::vector<Measurement>& release) {
+  releaseWhile(scan_stamp, -kInfinity, release);
 }
 
-void ImuGate::afterScan(double scan_stamp, std::vector<ImuSample>& release) {
+void MeasurementGate::afterScan(double scan_stamp, std::vector<Measurement>& release) {
   horizon_ = std::max(horizon_, scan_stamp + lead_);
-  releaseUpTo(horizon_, release);
+  releaseSafe(release);
 }
 
-void ImuGate::releaseAll(std::vector<ImuSample>& release) {
-  release.insert(release.end(), held_.begin(), held_.end());
-  held_.clear();
+void MeasurementGate::releaseAll(std::vector<Measurement>& release) {
+  releaseWhile(kInfinity, -kInfinity, release);
 }
 
-void ImuGate::releaseUpTo(double t, std::vector<ImuSample>& release) {
-  while (!held_.empty() && held_.front().t <= t) {
+void MeasurementGate::releaseSafe(std::vector<Measurement>& release) {
+  releaseWhile(std::min(horizon_, newest_imu_ - gps_window_), newest_imu_ - max_hold_, release);
+}
+
+void MeasurementGate::releaseWhile(double up_to, double older_than, std::vector<Measurement>& release) {
+  while (!held_.empty() && (stampOf(held_.front()) <= up_to || stampOf(held_.front()) < older_than)) {
+    released_ = std::max(released_, stampOf(held_.front()));
     release.push_back(held_.front());
     held_.pop_front();
   }

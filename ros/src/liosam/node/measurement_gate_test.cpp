@@ -1,4 +1,6 @@
-#include "liosam/node/imu_gate.hpp"
+#include "liosam/node/measurement_gate.hpp"
+
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -11,16 +13,30 @@ ImuSample at(double t) {
   return s;
 }
 
-std::vector<double> times(std::vector<ImuSample>& samples) {
+GpsFix fixAt(double t) {
+  GpsFix f;
+  f.t = t;
+  return f;
+}
+
+std::vector<double> times(std::vector<Measurement>& released) {
   std::vector<double> t;
-  for (const auto& s : samples) t.push_back(s.t);
-  samples.clear();
+  for (const auto& m : released) t.push_back(stampOf(m));
+  released.clear();
   return t;
 }
 
-TEST(ImuGate, ALateSweepGetsTheSamplesUpToItsStampFirst) {
-  ImuGate gate(0.05, 1.0);
-  std::vector<ImuSample> out;
+/// "i" for an IMU sample, "g" for a fix, in release order.
+std::string kinds(std::vector<Measurement>& released) {
+  std::string k;
+  for (const auto& m : released) k += std::holds_alternative<GpsFix>(m) ? 'g' : 'i';
+  released.clear();
+  return k;
+}
+
+TEST(MeasurementGate, ALateSweepGetsTheSamplesUpToItsStampFirst) {
+  MeasurementGate gate(0.05, 1.0);
+  std::vector<Measurement> out;
   for (double t : {10.0, 10.02, 10.04, 10.06}) gate.push(at(t), out);
   EXPECT_TRUE(out.empty());  // no scan yet: nothing is known to be safe
   gate.beforeScan(10.02, out);  // a sweep stamped 10.02 arrives after its IMU
@@ -37,9 +53,9 @@ TEST(ImuGate, ALateSweepGetsTheSamplesUpToItsStampFirst) {
   EXPECT_EQ(times(out), (std::vector<double>{10.08}));
 }
 
-TEST(ImuGate, ReleasesAfterMaxHoldWithoutScans) {
-  ImuGate gate(0.05, 0.5);
-  std::vector<ImuSample> out;
+TEST(MeasurementGate, ReleasesAfterMaxHoldWithoutScans) {
+  MeasurementGate gate(0.05, 0.5);
+  std::vector<Measurement> out;
   gate.push(at(1.0), out);
   gate.push(at(1.5), out);  // exactly max_hold behind: still held
   EXPECT_TRUE(out.empty());
@@ -50,15 +66,77 @@ TEST(ImuGate, ReleasesAfterMaxHoldWithoutScans) {
   EXPECT_EQ(gate.held(), 0u);
 }
 
-TEST(ImuGate, AnOlderScanDoesNotMoveTheHorizonBack) {
-  ImuGate gate(0.05, 1.0);
-  std::vector<ImuSample> out;
+TEST(MeasurementGate, AnOlderScanDoesNotMoveTheHorizonBack) {
+  MeasurementGate gate(0.05, 1.0);
+  std::vector<Measurement> out;
   gate.afterScan(2.0, out);
   gate.afterScan(1.0, out);
   gate.push(at(2.04), out);
   EXPECT_EQ(times(out), (std::vector<double>{2.04}));
   gate.push(at(2.06), out);
   EXPECT_TRUE(out.empty());
+}
+
+TEST(MeasurementGate, FixesTakeTheirPlaceAmongTheImuSamplesByStamp) {
+  MeasurementGate gate(0.05, 1.0);
+  std::vector<Measurement> out;
+  gate.push(at(5.00), out);
+  gate.push(at(5.01), out);
+  gate.push(at(5.02), out);
+  gate.push(fixAt(5.005), out);  // a receiver slower than the IMU: arrives after 5.02
+  gate.push(at(5.03), out);
+  gate.push(fixAt(5.03), out);   // equal stamps keep the arrival order
+  gate.beforeScan(5.1, out);
+  EXPECT_EQ(kinds(out), "igiiig");
+  EXPECT_EQ(gate.lateGps(), 0u);
+}
+
+TEST(MeasurementGate, AFixBehindWhatWasReleasedGoesOutAtOnceAndIsCounted) {
+  MeasurementGate gate(0.05, 1.0);
+  std::vector<Measurement> out;
+  for (double t : {7.0, 7.02, 7.04}) gate.push(at(t), out);
+  gate.beforeScan(7.0, out);
+  gate.afterScan(7.0, out);
+  EXPECT_EQ(times(out), (std::vector<double>{7.0, 7.02, 7.04}));
+  gate.push(at(7.06), out);  // past the horizon: held
+  gate.push(fixAt(7.01), out);
+  EXPECT_EQ(kinds(out), "g");
+  EXPECT_EQ(gate.lateGps(), 1u);
+  gate.push(fixAt(7.055), out);  // not behind anything released, past the horizon: held
+  EXPECT_TRUE(out.empty());
+  EXPECT_EQ(gate.lateGps(), 1u);
+  gate.releaseAll(out);
+  EXPECT_EQ(times(out), (std::vector<double>{7.055, 7.06}));
+}
+
+TEST(MeasurementGate, TheGpsWindowLetsAFixOvertakeTheImuSamplesJustAfterIt) {
+  // rosbag play publishes a fix and the next IMU sample microseconds apart on two
+  // connections; the sample may be delivered first.
+  MeasurementGate gate(0.05, 1.0, 0.02);
+  std::vector<Measurement> out;
+  gate.afterScan(0.0, out);     // horizon 0.05
+  gate.push(at(0.00003), out);  // inside the horizon, but the window holds it
+  EXPECT_TRUE(out.empty());
+  gate.push(fixAt(0.0), out);
+  gate.push(at(0.005), out);
+  EXPECT_TRUE(out.empty());
+  gate.push(at(0.026), out);  // more than 0.02 newer than the first three
+  EXPECT_EQ(kinds(out), "gii");
+  EXPECT_EQ(gate.lateGps(), 0u);
+  gate.beforeScan(0.1, out);  // a scan still takes everything up to its stamp
+  EXPECT_EQ(times(out), (std::vector<double>{0.026}));
+}
+
+TEST(MeasurementGate, AFixDoesNotTriggerTheMaxHoldRelease) {
+  // A fix with a stamp far ahead (a receiver with a wrong clock) must not push the IMU out
+  // of order; only the IMU's own time does.
+  MeasurementGate gate(0.05, 0.5);
+  std::vector<Measurement> out;
+  gate.push(at(3.0), out);
+  gate.push(fixAt(30.0), out);
+  EXPECT_TRUE(out.empty());
+  gate.push(at(3.6), out);
+  EXPECT_EQ(times(out), (std::vector<double>{3.0}));
 }
 
 }  // namespace

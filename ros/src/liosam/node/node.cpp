@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <std_msgs/Float64.h>
 
+#include "liosam/io/bag_reader.hpp"
 #include "liosam/io/pointcloud2_decoder.hpp"
 #include "liosam/io/ros_conversions.hpp"
+#include "liosam/node/loop_markers.hpp"
 #include "liosam/node/map_saver.hpp"
 #include "liosam/node/ros_messages.hpp"
 #include "liosam/output/json_file.hpp"
@@ -13,6 +15,8 @@ namespace liosam::node {
 namespace {
 
 constexpr double kImuHistory = 5.0;  // s of IMU kept for IMU-odometry resets
+// Variance for fixes without a usable covariance: the offline reader's, for the same result.
+const double kUnknownGpsVariance = io::ReaderOptions{}.unknown_gps_variance;
 
 void publishSeconds(const ros::Publisher& pub, double seconds) {
   std_msgs::Float64 msg;
@@ -36,6 +40,7 @@ LioSamNode::LioSamNode(const ros::NodeHandle& nh, const ros::NodeHandle& private
   odometry_pub_ = nh_.advertise<nav_msgs::Odometry>("lio_sam/mapping/odometry", 100);
   path_pub_ = nh_.advertise<nav_msgs::Path>("lio_sam/mapping/path", 1);
   registered_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("lio_sam/mapping/cloud_registered", 10);
+  loops_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("lio_sam/mapping/loop_closure_constraints", 1);
   lag_pub_ = nh_.advertise<std_msgs::Float64>("lio_sam/mapping/lag", 100);
   latency_pub_ = nh_.advertise<std_msgs::Float64>("lio_sam/mapping/latency", 100);
   publishStaticFrames();
@@ -48,14 +53,19 @@ LioSamNode::LioSamNode(const ros::NodeHandle& nh, const ros::NodeHandle& private
 
   maps_ = std::make_unique<MapPublisher>(nh_, keyframes_, setup_);
   estimator_ = std::make_unique<OnlineEstimator>(
-      setup_.config, queue_, [this](const ProcessedScan& s) { onResult(s); }, p.max_imu_hold);
+      setup_.config, queue_, [this](const ProcessedScan& s) { onResult(s); }, p.max_imu_hold,
+      p.gps_reorder_window);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   // Subscriber queues are deep so that roscpp itself never drops: dropping is the
   // InputQueue's job, where it is counted.
   cloud_sub_ = nh_.subscribe(setup_.config.topics.point_cloud, 50, &LioSamNode::onCloud, this, hints);
   imu_sub_ = nh_.subscribe(setup_.config.topics.imu, 4000, &LioSamNode::onImu, this, hints);
-  ROS_INFO("liosam_node: %s -> points '%s', IMU '%s'; up to %d scans queued", setup_.config.source.c_str(),
-           cloud_sub_.getTopic().c_str(), imu_sub_.getTopic().c_str(), p.max_queued_scans);
+  if (setup_.config.gps.enable)
+    gps_sub_ = nh_.subscribe(setup_.config.topics.gps, 1000, &LioSamNode::onGps, this, hints);
+  ROS_INFO("liosam_node: %s -> points '%s', IMU '%s', GPS %s; up to %d scans queued",
+           setup_.config.source.c_str(), cloud_sub_.getTopic().c_str(), imu_sub_.getTopic().c_str(),
+           setup_.config.gps.enable ? ("'" + gps_sub_.getTopic() + "'").c_str() : "off (gpsEnableFlag)",
+           p.max_queued_scans);
 }
 
 LioSamNode::~LioSamNode() { shutdown(); }
@@ -100,6 +110,28 @@ void LioSamNode::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   } catch (const std::exception& e) {
     ROS_WARN_THROTTLE(5.0, "liosam_node: no IMU odometry at t=%.6f: %s", sample->t, e.what());
   }
+}
+
+void LioSamNode::onGps(const ros::MessageEvent<const AnyMessage>& event) {
+  const auto& header = event.getConnectionHeader();
+  const auto type = header.find("type");
+  const std::string datatype = type != header.end() ? type->second : "(no type)";
+  std::optional<GpsFix> fix;
+  try {
+    fix = decodeGps(*event.getMessage(), datatype, kUnknownGpsVariance);
+  } catch (const std::exception& e) {  // another type, or bytes that do not hold it
+    ++gps_unusable_;
+    ROS_WARN_THROTTLE(5.0, "liosam_node: GPS message on '%s' from %s skipped: %s", gps_sub_.getTopic().c_str(),
+                      event.getPublisherName().c_str(), e.what());
+    return;
+  }
+  if (!fix) {
+    ++gps_unusable_;
+    ROS_WARN_THROTTLE(5.0, "liosam_node: GPS message with non-finite values on '%s' skipped",
+                      gps_sub_.getTopic().c_str());
+    return;
+  }
+  queue_.pushGps(*fix);
 }
 
 void LioSamNode::publishImuOdometry(const ImuSample& imu) {
@@ -147,7 +179,8 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
     scan_stats_.add(r);
   }
 
-  if (keyframes_.update(processed.system.keyframes())) {
+  publishLoopMarkers(processed.system, r.stamp);
+  if (keyframes_.update(processed.system.keyframes(), processed.system.keyframePoses())) {
     maps_->keyframesChanged(r.stamp);
     const KeyframeSnapshot snapshot = keyframes_.snapshot();
     path_pub_.publish(toPathMsg(snapshot, r.stamp, p.odom_frame));
@@ -157,6 +190,17 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
                                          r.stamp, p.odom_frame));
     }
   }
+}
+
+void LioSamNode::publishLoopMarkers(const pipeline::LioSamSystem& system, double stamp) {
+  const std::size_t loops = system.graphCounters().loops.accepted;
+  const std::size_t corrections = system.corrections();
+  if (loops == markers_loops_ && corrections == markers_corrections_) return;
+  markers_loops_ = loops;
+  markers_corrections_ = corrections;
+  if (loops == 0) return;  // a GPS correction before any loop: nothing to draw
+  loops_pub_.publish(loopMarkers(system.graph().poseGraph().edges(), system.keyframePoses(), stamp,
+                                 setup_.params.odom_frame));
 }
 
 bool LioSamNode::onSaveMap(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response) {
@@ -190,8 +234,11 @@ nlohmann::json LioSamNode::summary() const {
   s["clouds_unusable"] = clouds_unusable_.load();
   s["imu_received"] = q.imu_in;
   s["imu_unusable"] = imu_unusable_.load();
+  s["gps_received"] = q.gps_in;
+  s["gps_unusable"] = gps_unusable_.load();
+  s["gps_late"] = estimator_->lateGps();
   s["imu_odometry_published"] = imu_odometry_published_.load();
-  s["max_imu_waiting"] = q.max_imu_waiting;
+  s["max_measurements_waiting"] = q.max_measurements_waiting;
   s["max_scans_waiting"] = q.max_scans_waiting;
   s["max_queued_scans"] = setup_.params.max_queued_scans;
   s["scans_out_of_order"] = estimator_->scansOutOfOrder();
@@ -200,6 +247,7 @@ nlohmann::json LioSamNode::summary() const {
   s["latency_seconds"] = latency_.toJson();
   s["timings"] = scan_stats_.toJson();
   s["odometry"] = pipeline::countersToJson(c);
+  s["graph"] = pipeline::graphCountersToJson(estimator_->graphCounters());
   return s;
 }
 
@@ -208,6 +256,7 @@ void LioSamNode::shutdown() {
   shut_down_ = true;
   cloud_sub_.shutdown();
   imu_sub_.shutdown();
+  gps_sub_.shutdown();
   estimator_->finish();
   maps_->stop();
   service_spinner_->stop();
@@ -222,10 +271,14 @@ void LioSamNode::shutdown() {
     }
   }
   const nlohmann::json s = summary();
-  ROS_INFO("liosam_node: %zu scans received, %zu dropped, %zu processed, %zu keyframes; latency mean %.3f s, max %.3f s",
+  const nlohmann::json& g = s["graph"];
+  ROS_INFO("liosam_node: %zu scans received, %zu dropped, %zu processed, %zu keyframes; latency mean %.3f s, "
+           "max %.3f s; GPS %zu received, %zu factors added, %zu rejected; loops %zu added, %zu rejected",
            s["scans_received"].get<std::size_t>(), s["scans_dropped"].get<std::size_t>(),
            s["scans_processed"].get<std::size_t>(), s["odometry"]["keyframes"].get<std::size_t>(),
-           latency_.mean(), latency_.max());
+           latency_.mean(), latency_.max(), s["gps_received"].get<std::size_t>(),
+           g["gps"]["added"].get<std::size_t>(), g["gps"]["rejected"].get<std::size_t>(),
+           g["loops"]["added"].get<std::size_t>(), g["loops"]["rejected"].get<std::size_t>());
   if (!setup_.params.summary_file.empty()) {
     try {
       writeJson(setup_.params.summary_file, s);

@@ -55,6 +55,10 @@ NodeSetup readNodeSetup(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) {
   pnh.param<std::string>("summary_file", p.summary_file, p.summary_file);
   positive(pnh, "max_queued_scans", p.max_queued_scans);
   positive(pnh, "max_imu_hold", p.max_imu_hold);
+  pnh.param("gps_reorder_window", p.gps_reorder_window, p.gps_reorder_window);
+  if (!(p.gps_reorder_window >= 0.0 && p.gps_reorder_window < p.max_imu_hold))
+    throw ConfigError(fmt::format("parameter '{}' must be in [0, ~max_imu_hold) (got {})",
+                                  pnh.resolveName("gps_reorder_window"), p.gps_reorder_window));
   positive(pnh, "local_map_period", p.local_map_period);
   positive(pnh, "global_map_period", p.global_map_period);
   if (p.lidar_frame.empty() || p.base_frame.empty() || p.odom_frame.empty() || p.map_frame.empty())

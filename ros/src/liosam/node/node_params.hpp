@@ -31,7 +31,9 @@ struct NodeParams {
   std::string trajectory_file;  // ~trajectory_file: TUM line per processed scan ("" = none)
   std::string summary_file;     // ~summary_file: JSON counters and lag at shutdown
   int max_queued_scans = 3;     // ~max_queued_scans: scans waiting before the oldest is dropped
-  double max_imu_hold = 1.0;    // ~max_imu_hold: s an IMU sample waits for a later scan (ImuGate)
+  double max_imu_hold = 1.0;    // ~max_imu_hold: s an IMU sample waits for a later scan (MeasurementGate)
+  double gps_reorder_window = 0.02;  // ~gps_reorder_window: s of stamp time an IMU sample waits
+                                     // for fixes stamped before it (MeasurementGate)
   double local_map_period = 1.0;    // ~local_map_period: wall s between local-map messages
   double global_map_period = 5.0;   // ~global_map_period: wall s between global-map messages
 };

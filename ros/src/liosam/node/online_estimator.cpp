@@ -7,11 +7,12 @@
 namespace liosam::node {
 
 OnlineEstimator::OnlineEstimator(const Config& config, InputQueue& queue, ResultHandler on_result,
-                                 double max_imu_hold)
+                                 double max_imu_hold, double gps_window)
     : system_(config),
       queue_(queue),
       on_result_(std::move(on_result)),
-      gate_(/*lead=*/0.5 * config.lidar.scan_period, max_imu_hold) {
+      gate_(/*lead=*/0.5 * config.lidar.scan_period, max_imu_hold,
+            config.gps.enable ? gps_window : 0.0) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -27,13 +28,22 @@ odometry::OdometryCounters OnlineEstimator::counters() const {
   return counters_;
 }
 
+graph::GraphCounters OnlineEstimator::graphCounters() const {
+  std::lock_guard<std::mutex> lock(counters_mutex_);
+  return graph_counters_;
+}
+
 void OnlineEstimator::run() {
   try {
-    std::vector<ImuSample> released;
+    std::vector<Measurement> released;
     while (auto item = queue_.pop()) {
       released.clear();
       if (auto* imu = std::get_if<ImuSample>(&*item)) {
         gate_.push(*imu, released);
+        feed(released);
+      } else if (auto* fix = std::get_if<GpsFix>(&*item)) {
+        gate_.push(*fix, released);
+        late_gps_ = gate_.lateGps();
         feed(released);
       } else {
         auto& queued = std::get<QueuedScan>(*item);
@@ -69,9 +79,13 @@ void OnlineEstimator::run() {
   }
 }
 
-void OnlineEstimator::feed(const std::vector<ImuSample>& samples) {
-  for (const ImuSample& sample : samples) {
-    system_.addImu(sample);
+void OnlineEstimator::feed(const std::vector<Measurement>& measurements) {
+  for (const Measurement& m : measurements) {
+    if (const auto* imu = std::get_if<ImuSample>(&m)) {
+      system_.addImu(*imu);
+    } else {
+      system_.addGps(std::get<GpsFix>(m));
+    }
     deliver(system_.process());
   }
 }
@@ -80,6 +94,7 @@ void OnlineEstimator::deliver(const std::vector<odometry::ScanResult>& results) 
   {
     std::lock_guard<std::mutex> lock(counters_mutex_);
     counters_ = system_.counters();
+    graph_counters_ = system_.graphCounters();
   }
   for (const auto& result : results) {
     // Scans the estimator skipped (e.g. before the IMU could initialize) have no result.
