@@ -40,6 +40,9 @@ enum class ScanStatus { Initialized, Tracked, ImuOnly, Reinitialized };
 
 struct ScanTimings {
   double frontend_ms = 0.0, registration_ms = 0.0, window_ms = 0.0, map_ms = 0.0, total_ms = 0.0;
+  /// Global graph (GPS, loops, correction) after this scan; set by pipeline::LioSamSystem,
+  /// which also adds it to total_ms.
+  double graph_ms = 0.0;
 };
 
 struct ScanResult {
