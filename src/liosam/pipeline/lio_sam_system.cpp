@@ -1,5 +1,7 @@
 #include "liosam/pipeline/lio_sam_system.hpp"
 
+#include <chrono>
+
 namespace liosam::pipeline {
 
 LioSamSystem::LioSamSystem(const Config& config)
@@ -20,10 +22,14 @@ std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
     odometry::ScanResult& result = one.front();
     const std::vector<odometry::Keyframe>& keyframes = odometry_.keyframes();
     trajectory_.add(result.stamp, result.T_world_imu_at_stamp, keyframes.back());
+    const auto start = std::chrono::steady_clock::now();
     if (result.keyframe_id && graph_.update(keyframes)) {
       odometry_.correctKeyframes(graph_.poses());
       ++corrections_;
     }
+    result.timings.graph_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    result.timings.total_ms += result.timings.graph_ms;
     results.push_back(std::move(result));
   }
   // The newest keyframe's GPS fix may have come after it: a last look at the end.

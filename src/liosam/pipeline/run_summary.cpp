@@ -23,6 +23,7 @@ void RunStatistics::add(const odometry::ScanResult& r) {
   registration_ms_.push_back(r.timings.registration_ms);
   window_ms_.push_back(r.timings.window_ms);
   map_ms_.push_back(r.timings.map_ms);
+  graph_ms_.push_back(r.timings.graph_ms);
   total_ms_.push_back(r.timings.total_ms);
   if (r.degenerate) ++degenerate_;
 }
@@ -35,6 +36,7 @@ nlohmann::json RunStatistics::toJson() const {
             {"registration", percentiles(registration_ms_)},
             {"estimator", percentiles(window_ms_)},
             {"map_update", percentiles(map_ms_)},
+            {"graph", percentiles(graph_ms_)},
             {"total", percentiles(total_ms_)}}}};
 }
 

@@ -22,7 +22,7 @@ class RunStatistics {
   nlohmann::json toJson() const;
 
  private:
-  std::vector<double> frontend_ms_, registration_ms_, window_ms_, map_ms_, total_ms_;
+  std::vector<double> frontend_ms_, registration_ms_, window_ms_, map_ms_, graph_ms_, total_ms_;
   std::size_t degenerate_ = 0;
 };
 
