@@ -1,9 +1,11 @@
 #include "liosam/io/bag_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <map>
 #include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 #include <rosbag/bag.h>
@@ -28,7 +30,13 @@ double seconds(const ros::Time& t) { return t.toSec(); }
 // Per-topic state of the stream.
 struct TopicState {
   std::string requested_name;
-  std::optional<double> last_stamp;
+  std::optional<double> last_stamp;    // of the message stored just before
+  std::optional<double> newest_stamp;  // of the messages delivered
+  // stamp - record time of the message stored just before, and of the newest delivered one
+  std::optional<double> previous_offset, newest_offset;
+  std::optional<SensorMessage> suspect;  // far behind the newest: late, or a clock step?
+  double suspect_offset = 0.0;
+  bool stepped_back = false;             // skipping until the stamps catch up
   std::size_t warnings = 0;
 };
 
@@ -58,6 +66,10 @@ struct BagReader::Impl {
   }
 
   void readOne();
+  /// Whether a message whose stamp - record time is `offset` jumped ahead (records it).
+  bool stampedAhead(TopicState& state, double offset) const;
+  void skipRewound(TopicState& state, const std::string& topic, double stamp);
+  void accept(TopicState& state, SensorMessage message, double offset);
   SensorMessage deliver(SensorMessage message);
 };
 
@@ -98,12 +110,63 @@ void BagReader::Impl::readOne() {
     warn(state, where(topic, record) + ": header stamp is 0, using the record time");
   }
   const double stamp = message.stamp();
-  if (state.last_stamp && stamp < *state.last_stamp) {
-    ++stats.backwards_stamps;
-    warn(state, fmt::format("{}: header stamp {:.6f} goes back {:.6f} s (delivered anyway)",
-                            where(topic, record), stamp, *state.last_stamp - stamp));
+  if (stampedAhead(state, stamp - record)) {
+    ++stats.stamped_ahead;
+    ++stats.skipped_bad;
+    warn(state, fmt::format("{}: header stamp {:.6f} jumped ahead of the topic's arrival times "
+                            "(a stamp in the future) - skipped", where(topic, record), stamp));
+    return;
   }
-  state.last_stamp = stamp;
+  const std::optional<double> previous = std::exchange(state.last_stamp, stamp);
+  if (previous && stamp < *previous) {
+    ++stats.backwards_stamps;
+    warn(state, fmt::format("{}: header stamp {:.6f} goes back {:.6f} s", where(topic, record),
+                            stamp, *previous - stamp));
+  }
+  const bool behind = state.newest_stamp && stamp < *state.newest_stamp - options.max_rewind;
+  if (state.suspect) {
+    SensorMessage suspect = std::move(*state.suspect);
+    state.suspect.reset();
+    if (!behind) {
+      accept(state, std::move(suspect), state.suspect_offset);  // it was only late
+    } else {
+      skipRewound(state, topic, suspect.stamp());
+      state.stepped_back = true;
+    }
+  }
+  if (state.stepped_back && stamp <= *state.newest_stamp) {  // not yet caught up
+    skipRewound(state, topic, stamp);
+    return;
+  }
+  if (behind) {
+    state.suspect = std::move(message);
+    state.suspect_offset = stamp - record;
+    return;
+  }
+  state.stepped_back = false;
+  accept(state, std::move(message), stamp - record);
+}
+
+bool BagReader::Impl::stampedAhead(TopicState& state, double offset) const {
+  const std::optional<double> previous = std::exchange(state.previous_offset, offset);
+  if (!previous || !state.newest_offset) return false;
+  return offset - std::max(*previous, *state.newest_offset) > options.max_ahead;
+}
+
+void BagReader::Impl::skipRewound(TopicState& state, const std::string& topic, double stamp) {
+  ++stats.rewound;
+  ++stats.skipped_bad;
+  warn(state, fmt::format("{}: header stamp is {:.3f} s behind the topic's newest (clock stepped "
+                          "back) - skipped until the stamps catch up",
+                          where(topic, stamp), *state.newest_stamp - stamp));
+}
+
+void BagReader::Impl::accept(TopicState& state, SensorMessage message, double offset) {
+  const double stamp = message.stamp();
+  if (!state.newest_stamp || stamp >= *state.newest_stamp) {
+    state.newest_stamp = stamp;
+    state.newest_offset = offset;
+  }
   buffer.push(std::move(message));
 }
 
@@ -188,7 +251,9 @@ void BagReader::selectTopics(const std::vector<std::string>& requested) {
       throw BagError("bag '" + impl_->path + "', topic '" + match->name + "' is " + match->type +
                      "; supported: " + supportedTypes());
     }
-    selected.emplace(match->name, TopicState{wanted, std::nullopt, 0});
+    TopicState state;
+    state.requested_name = wanted;
+    selected.emplace(match->name, std::move(state));
   }
   std::vector<std::string> names;
   for (const auto& [name, state] : selected) names.push_back(name);
@@ -206,7 +271,15 @@ std::optional<SensorMessage> BagReader::next() {
   if (!d.view) throw BagError("bag '" + d.path + "': next() called before selectTopics()");
   while (true) {
     if (auto ready = d.buffer.popReady()) return d.deliver(std::move(*ready));
-    if (d.it == d.view->end()) break;
+    if (d.it == d.view->end()) {
+      for (auto& [name, state] : d.selected) {  // a message late at the very end
+        if (state.suspect) {
+          d.accept(state, std::move(*std::exchange(state.suspect, std::nullopt)), state.suspect_offset);
+        }
+      }
+      if (auto ready = d.buffer.popReady()) return d.deliver(std::move(*ready));
+      break;
+    }
     d.readOne();
     try {
       ++d.it;

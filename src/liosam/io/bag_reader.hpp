@@ -12,7 +12,13 @@
 // Robustness: a message with unusable content (non-finite IMU/GPS values, an undecodable
 // cloud) is skipped with a warning and counted; a header stamp of zero (driver never set it)
 // is replaced by the record time and counted; a topic whose own stamps go backwards is warned
-// about and counted, and its messages delivered anyway.
+// about and counted, and its messages delivered (restored to stamp order by the window). When
+// two messages of a topic in a row are more than max_rewind behind the topic's newest stamp,
+// its clock stepped back: they and the following ones are skipped until the stamps pass the
+// newest again (a single late message is still delivered). A message stamped more than
+// max_ahead later, relative to its record (arrival) time, than both the topic's previous
+// message and its newest delivered one (a stamp in the future) is skipped too. Both are
+// warned about and counted.
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -37,11 +43,15 @@ struct ReaderOptions {
   std::size_t reorder_max_bytes = 512u << 20;  // bound on the messages held for reordering
   bool skip_bad_messages = true;               // false: an unusable message throws BagError
   double unknown_gps_variance = 4.0;           // m^2, for fixes without a usable covariance
+  double max_rewind = 0.2;                     // s behind the topic's newest stamp
+  double max_ahead = 0.5;                      // s of stamp-minus-record-time increase
 };
 
 struct ReadStats {
   std::size_t imu = 0, clouds = 0, gps = 0;  // delivered
-  std::size_t skipped_bad = 0;               // unusable messages (see above)
+  std::size_t skipped_bad = 0;  // messages not delivered: unusable, rewound or stamped ahead
+  std::size_t rewound = 0;        // skipped: stamp over max_rewind behind the topic's newest
+  std::size_t stamped_ahead = 0;  // skipped: stamp jumped over max_ahead past its arrival
   std::size_t backwards_stamps = 0;  // a topic's stamp below the one stored just before it
   std::size_t zero_stamps = 0;               // header stamp 0, record time used instead
   std::size_t late = 0;  // delivered with a stamp below one already delivered (beyond window)

@@ -322,11 +322,13 @@ TEST(BagReader, ReordersByHeaderStamp) {
   std::remove(path.c_str());
 }
 
-TEST(BagReader, CountsBackwardsStampsAndDeliversThem) {
+// A clock stepped back: interleaving the repeated stretch with the one already read would
+// give the estimator two histories at once, so it is skipped until the stamps catch up.
+TEST(BagReader, SkipsAClockStepBackUntilTheStampsCatchUp) {
   const std::string path = tempPath("backwards.bag");
   {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
-    for (int i = 0; i < 300; ++i) {
+    for (int i = 0; i < 400; ++i) {
       const double record = 20.0 + 0.01 * i;
       const double stamp = i >= 200 ? record - 1.5 : record;  // clock jumps back 1.5 s
       bag.write("/imu", toRosTime(record), rosImu(stamp));
@@ -335,10 +337,37 @@ TEST(BagReader, CountsBackwardsStampsAndDeliversThem) {
   BagReader reader(path);
   reader.selectTopics({"/imu"});
   const std::vector<SensorMessage> all = readAll(reader);
-  EXPECT_EQ(all.size(), 300u);
   EXPECT_EQ(reader.stats().backwards_stamps, 1u);  // one jump back
-  EXPECT_NEAR(all.back().stamp(), 21.99, 1e-9);  // the window drains in stamp order
-  EXPECT_GT(reader.stats().late, 0u);
+  // Stamps 20.50.. are skipped until they pass the newest (21.99) again.
+  const std::size_t skipped = reader.stats().rewound;  // i = 200..348 (349 is at the limit)
+  EXPECT_GE(skipped, 149u);
+  EXPECT_LE(skipped, 150u);
+  EXPECT_EQ(reader.stats().skipped_bad, skipped);
+  EXPECT_EQ(all.size(), 400u - skipped);
+  for (std::size_t i = 1; i < all.size(); ++i) EXPECT_LE(all[i - 1].stamp(), all[i].stamp()) << i;
+  EXPECT_EQ(reader.stats().late, 0u);
+  std::remove(path.c_str());
+}
+
+// One scan stamped 5 s in the future is skipped; a clock that steps forward for good loses
+// only its first message.
+TEST(BagReader, SkipsAStampThatJumpsAheadOfItsArrival) {
+  const std::string path = tempPath("ahead.bag");
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    for (int i = 0; i < 100; ++i) {
+      const double record = 30.0 + 0.01 * i;
+      bag.write("/imu", toRosTime(record), rosImu(i == 40 ? record + 5.0 : record));
+      bag.write("/imu_step", toRosTime(record), rosImu(i >= 60 ? record + 3.0 : record));
+    }
+  }
+  BagReader reader(path);
+  reader.selectTopics({"/imu", "/imu_step"});
+  const std::vector<SensorMessage> all = readAll(reader);
+  EXPECT_EQ(reader.stats().stamped_ahead, 2u);
+  EXPECT_EQ(reader.stats().skipped_bad, 2u);
+  EXPECT_EQ(all.size(), 198u);
+  for (const SensorMessage& m : all) EXPECT_LT(m.stamp(), m.topic == "/imu" ? 31.0 : 34.0);
   std::remove(path.c_str());
 }
 

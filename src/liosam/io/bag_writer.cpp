@@ -33,10 +33,12 @@ struct BagWriter::Impl {
   bool open = false;
 
   template <typename Msg>
-  void write(const std::string& topic, double stamp, const Msg& msg) {
+  void write(const std::string& topic, double stamp, const Msg& msg,
+             std::optional<double> record_time) {
     if (!open) throw BagError("bag '" + path + "' is closed; cannot write to '" + topic + "'");
+    const ros::Time when = record_time ? stampOf(topic, *record_time) : msg.header.stamp;
     try {
-      const ros::Time record = std::max(msg.header.stamp, ros::TIME_MIN);
+      const ros::Time record = std::max(when, ros::TIME_MIN);
       bag.write(topic, record, msg);
     } catch (const std::exception& e) {
       throw BagError("cannot write '" + topic + "' at t=" + std::to_string(stamp) + " to bag '" +
@@ -82,7 +84,7 @@ void BagWriter::close() {
 }
 
 void BagWriter::writeImu(const std::string& topic, const ImuSample& s,
-                         const std::string& frame_id) {
+                         const std::string& frame_id, std::optional<double> record_time) {
   sensor_msgs::Imu msg;
   msg.header.stamp = impl_->stampOf(topic, s.t);
   msg.header.frame_id = frame_id;
@@ -105,10 +107,11 @@ void BagWriter::writeImu(const std::string& topic, const ImuSample& s,
   msg.linear_acceleration.y = s.acc.y();
   msg.linear_acceleration.z = s.acc.z();
   setDiagonal(msg.linear_acceleration_covariance, kAccelerationVariance);
-  impl_->write(topic, s.t, msg);
+  impl_->write(topic, s.t, msg, record_time);
 }
 
-void BagWriter::writeCloud(const std::string& topic, const LidarScan& scan, CloudLayout layout) {
+void BagWriter::writeCloud(const std::string& topic, const LidarScan& scan, CloudLayout layout,
+                           std::optional<double> record_time) {
   impl_->stampOf(topic, scan.stamp);  // range check with the topic in the message
   sensor_msgs::PointCloud2 msg;
   try {
@@ -117,11 +120,11 @@ void BagWriter::writeCloud(const std::string& topic, const LidarScan& scan, Clou
     throw BagError("bag '" + impl_->path + "', topic '" + topic + "' at t=" +
                    std::to_string(scan.stamp) + ": " + e.what());
   }
-  impl_->write(topic, scan.stamp, msg);
+  impl_->write(topic, scan.stamp, msg, record_time);
 }
 
 void BagWriter::writeNavSatFix(const std::string& topic, const GpsFix& fix,
-                               const std::string& frame_id) {
+                               const std::string& frame_id, std::optional<double> record_time) {
   if (fix.kind != GpsFix::Kind::Geodetic) {
     throw BagError("bag '" + impl_->path + "', topic '" + topic +
                    "': NavSatFix needs a Kind::Geodetic fix (use writeGpsOdometry)");
@@ -138,10 +141,11 @@ void BagWriter::writeNavSatFix(const std::string& topic, const GpsFix& fix,
     for (int c = 0; c < 3; ++c) msg.position_covariance[3 * r + c] = fix.covariance(r, c);
   }
   msg.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
-  impl_->write(topic, fix.t, msg);
+  impl_->write(topic, fix.t, msg, record_time);
 }
 
-void BagWriter::writeGpsOdometry(const std::string& topic, const GpsFix& fix) {
+void BagWriter::writeGpsOdometry(const std::string& topic, const GpsFix& fix,
+                                 std::optional<double> record_time) {
   if (fix.kind != GpsFix::Kind::Local) {
     throw BagError("bag '" + impl_->path + "', topic '" + topic +
                    "': GPS odometry needs a Kind::Local fix (use writeNavSatFix)");
@@ -158,7 +162,7 @@ void BagWriter::writeGpsOdometry(const std::string& topic, const GpsFix& fix) {
     for (int c = 0; c < 3; ++c) msg.pose.covariance[6 * r + c] = fix.covariance(r, c);
   }
   for (int i = 3; i < 6; ++i) msg.pose.covariance[6 * i + i] = kUnknownRotationVariance;
-  impl_->write(topic, fix.t, msg);
+  impl_->write(topic, fix.t, msg, record_time);
 }
 
 }  // namespace liosam::io
