@@ -1,6 +1,7 @@
 #include "liosam/imu/imu_buffer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -25,7 +26,9 @@ auto firstAfter(const std::deque<ImuSample>& s, double t) {
 }  // namespace
 
 ImuBuffer::ImuBuffer(const ImuConfig& config, double gap_factor)
-    : gap_threshold_(gap_factor / (config.rate > 0.0 ? config.rate : ImuConfig{}.rate)) {}
+    : gap_factor_(gap_factor),
+      configured_rate_(config.rate > 0.0 ? config.rate : ImuConfig{}.rate),
+      gap_threshold_(gap_factor / configured_rate_) {}
 
 bool ImuBuffer::push(const ImuSample& sample) {
   if (!isFinite(sample)) {
@@ -43,16 +46,76 @@ bool ImuBuffer::push(const ImuSample& sample) {
       return false;
     }
     const double spacing = sample.t - last;
+    const bool longest = spacing > stats_.longest_gap;
     stats_.longest_gap = std::max(stats_.longest_gap, spacing);
-    if (spacing > gap_threshold_) {
-      ++stats_.gaps;
-      spdlog::warn("IMU gap of {:.4f} s before t={:.6f} ({} gaps so far)", spacing, sample.t,
-                   stats_.gaps);
+    judgeSpacing(spacing, sample.t, longest);
+    if (!rate_settled_) {
+      first_spacings_.push_back(spacing);
+      if (first_spacings_.size() == kRateSamples) settleRate();
+    }
+  }
+  if (looksClipped(sample)) {
+    ++stats_.saturated;
+    std::size_t p = 1;
+    while (p < stats_.saturated) p *= 10;
+    if (p == stats_.saturated) {
+      spdlog::warn("IMU sample at t={:.6f} looks clipped (saturated sensor; {} so far)", sample.t,
+                   stats_.saturated);
     }
   }
   samples_.push_back(sample);
   ++stats_.accepted;
   return true;
+}
+
+void ImuBuffer::judgeSpacing(double spacing, double t, bool longest) {
+  if (spacing <= gap_threshold_) return;
+  ++stats_.gaps;
+  std::size_t p = 1;
+  while (p < stats_.gaps) p *= 10;
+  if (rate_settled_ && (p == stats_.gaps || longest)) {
+    spdlog::warn("IMU gap of {:.4f} s before t={:.6f} ({} gaps so far)", spacing, t, stats_.gaps);
+  }
+}
+
+void ImuBuffer::settleRate() {
+  rate_settled_ = true;
+  std::vector<double> sorted = first_spacings_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  stats_.measured_rate = 1.0 / sorted[sorted.size() / 2];
+  const double ratio = stats_.measured_rate / configured_rate_;
+  if (ratio <= kRateTolerance && ratio >= 1.0 / kRateTolerance) {
+    first_spacings_ = {};
+    if (stats_.gaps > 0) {  // not warned about while the rate was unknown
+      spdlog::warn("IMU: {} gaps in the first {} samples (longest {:.4f} s)", stats_.gaps,
+                   kRateSamples, stats_.longest_gap);
+    }
+    return;
+  }
+  stats_.rate_mismatch = true;
+  const double old_threshold = gap_threshold_;
+  gap_threshold_ = gap_factor_ / stats_.measured_rate;
+  for (double spacing : first_spacings_) {
+    if (spacing > old_threshold) --stats_.gaps;
+    if (spacing > gap_threshold_) ++stats_.gaps;
+  }
+  first_spacings_ = {};
+  spdlog::warn("IMU samples arrive at {:.1f} Hz but the config says imuRate {:.1f} Hz; gaps are "
+               "judged by the measured rate from now on (fix imuRate)",
+               stats_.measured_rate, configured_rate_);
+}
+
+bool ImuBuffer::looksClipped(const ImuSample& sample) {
+  bool clipped = false;
+  for (int k = 0; k < 6; ++k) {
+    const double value = k < 3 ? sample.gyro[k] : sample.acc[k - 3];
+    const double limit = k < 3 ? kSaturationGyro : kSaturationAcc;
+    const bool repeat = !samples_.empty() && std::abs(value) > limit &&
+                        value == (k < 3 ? samples_.back().gyro[k] : samples_.back().acc[k - 3]);
+    repeats_[k] = repeat ? repeats_[k] + 1 : 1;
+    clipped = clipped || repeats_[k] >= kSaturationRun;
+  }
+  return clipped;
 }
 
 void ImuBuffer::pruneBefore(double t) {

@@ -48,6 +48,46 @@ TEST(ImuBuffer, CountsGapsAgainstTheNominalRate) {
   EXPECT_EQ(buffer.gapsBetween(0.05, 0.07), 1u);
 }
 
+TEST(ImuBuffer, AWrongConfiguredRateIsReplacedByTheMeasuredOne) {
+  ImuConfig config;
+  config.rate = 1000.0;  // the data come at 200 Hz: every spacing would be a "gap"
+  ImuBuffer buffer(config);
+  for (std::size_t i = 0; i < 2 * ImuBuffer::kRateSamples; ++i) buffer.push(at(i * 0.005, 0.0));
+  EXPECT_TRUE(buffer.stats().rate_mismatch);
+  EXPECT_NEAR(buffer.stats().measured_rate, 200.0, 1e-6);
+  EXPECT_EQ(buffer.stats().gaps, 0u);
+  buffer.push(at(0.5 + 0.1, 0.0));  // a real gap is still seen
+  EXPECT_EQ(buffer.stats().gaps, 1u);
+
+  ImuBuffer right;  // the default 200 Hz matches
+  for (std::size_t i = 0; i < ImuBuffer::kRateSamples; ++i) right.push(at(i * 0.005, 0.0));
+  EXPECT_FALSE(right.stats().rate_mismatch);
+}
+
+TEST(ImuBuffer, CountsClippedRunsButKeepsTheSamples) {
+  ImuBuffer buffer;
+  ImuSample s = at(0.0, 0.1);
+  for (int i = 0; i < 10; ++i) {  // a large rate that varies: not clipped
+    s.t = 0.005 * i;
+    s.gyro.z() = 3.0 + 0.01 * i;
+    EXPECT_TRUE(buffer.push(s));
+  }
+  EXPECT_EQ(buffer.stats().saturated, 0u);
+  s.gyro.z() = 5.236;  // 300 deg/s held: the 3rd equal sample on is counted
+  for (int i = 10; i < 15; ++i) {
+    s.t = 0.005 * i;
+    EXPECT_TRUE(buffer.push(s));
+  }
+  EXPECT_EQ(buffer.stats().saturated, 3u);
+  EXPECT_EQ(buffer.size(), 15u);
+  s.gyro.z() = 0.2;  // small values repeating (a still, noise-free sensor) are not clipping
+  for (int i = 15; i < 20; ++i) {
+    s.t = 0.005 * i;
+    buffer.push(s);
+  }
+  EXPECT_EQ(buffer.stats().saturated, 3u);
+}
+
 TEST(ImuBuffer, BetweenInterpolatesTheEnds) {
   ImuBuffer buffer;
   for (int i = 0; i <= 10; ++i) buffer.push(at(i * 0.01, i));
