@@ -39,7 +39,11 @@ class PathIndex {
   static std::pair<int, int> cell(const Vec2& p) {
     return {static_cast<int>(std::floor(p.x() / kCell)), static_cast<int>(std::floor(p.y() / kCell))};
   }
-  static std::int64_t pack(int i, int j) { return (static_cast<std::int64_t>(i) << 32) ^ (j & 0xffffffffll); }
+  // Both halves as unsigned 32-bit words: shifting a negative signed value is undefined.
+  static std::int64_t pack(int i, int j) {
+    const std::uint64_t hi = static_cast<std::uint32_t>(i), lo = static_cast<std::uint32_t>(j);
+    return static_cast<std::int64_t>((hi << 32) | lo);
+  }
   static std::int64_t key(const Vec2& p) { const auto [i, j] = cell(p); return pack(i, j); }
   const std::vector<PathState>& path_;
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
