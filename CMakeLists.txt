@@ -47,7 +47,7 @@ endif()
 include(cmake/LiosamModule.cmake)
 
 # Layers in the order the data flows; a module only links the ones before it.
-foreach(layer core io output eval sim imu frontend registration odometry graph pipeline)
+foreach(layer core io output eval sim imu frontend registration odometry graph pipeline faults)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/liosam/${layer}/CMakeLists.txt)
     add_subdirectory(src/liosam/${layer})
   endif()

@@ -9,6 +9,7 @@ void addRunCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
+void addFaultCommand(CLI::App& app);
 
 /// Exit code of the sub-command that ran (0 on success).
 int exitCode();

@@ -3,6 +3,7 @@
 //   simulate  write a realistic simulated bag with ground truth
 //   eval      score a trajectory against ground truth
 //   demo      simulate a short scenario, run it, evaluate it
+//   inject-fault  copy a bag with one sensor fault injected
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   liosam::apps::addSimulateCommand(app);
   liosam::apps::addEvalCommand(app);
   liosam::apps::addDemoCommand(app);
+  liosam::apps::addFaultCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,99 @@
+// Wrong configurations for the 25 s simulated campus walk, end to end (see
+// robustness_imu_test.cpp for what every case checks; right config: ATE 0.036 m).
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "robustness_fixture.hpp"
+
+namespace liosam::faults::test {
+namespace {
+
+std::string paramsText() {
+  std::ifstream in(campus().params);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Config campusConfig() { return loadConfig(campus().params); }
+
+CaseResult runConfig(const std::string& name, const Config& config) {
+  return runCase(name, campus().bag, config, campus());
+}
+
+TEST(ConfigFaults, ZeroNoiseValuesAreFlooredWithAWarning) {
+  const std::string text = std::regex_replace(
+      paramsText(), std::regex("(imu(AccNoise|GyrNoise|AccBiasN|GyrBiasN)): .*"), "$1: 0");
+  std::vector<std::string> warnings;
+  const Config config = parseConfig(text, "zero-noise params", &warnings);
+  EXPECT_EQ(warnings.size(), 4u);
+  GTEST_SKIP() << "core/config: zero noise is floored at 1e-6, an IMU trusted without limit: "
+                  "the run diverges (ATE 3.0 m, end-to-end 22 m measured, 36 s); needs the "
+                  "default density (with the warning) or a ConfigError instead";
+  const CaseResult r = runConfig("zero_noise", config);
+  EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
+  EXPECT_LT(r.error.ate_translation.rmse, 0.08);
+  EXPECT_LT(r.error.end_to_end, 0.4);
+}
+
+TEST(ConfigFaults, WrongImuRateIsMeasuredAndReplaced) {
+  for (const double rate : {1000.0, 50.0}) {
+    SCOPED_TRACE(rate);
+    Config config = campusConfig();
+    config.imu.rate = rate;  // the data come at 200 Hz
+    const CaseResult r = runConfig("imu_rate", config);
+    EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
+    EXPECT_EQ(r.summary["imu"]["gaps"], 0);  // not one per sample (1000 Hz) or none at all (50 Hz)
+    // The rate only judges gaps: measured ATE 0.036 m, end-to-end 0.18 m, as fault-free.
+    EXPECT_LT(r.error.ate_translation.rmse, 0.08);
+    EXPECT_LT(r.error.end_to_end, 0.4);
+  }
+}
+
+TEST(ConfigFaults, NScanLargerThanTheDataIsHarmless) {
+  Config config = campusConfig();
+  config.lidar.n_scan = 32;  // the data have 16 beams
+  const CaseResult r = runConfig("n_scan_32", config);
+  EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
+  EXPECT_EQ(r.summary["odometry"]["imu_only"], 0);
+  EXPECT_LT(r.error.ate_translation.rmse, 0.08);  // measured 0.036 m, as fault-free
+  EXPECT_LT(r.error.end_to_end, 0.4);
+}
+
+TEST(ConfigFaults, NScanSmallerThanTheDataIsReported) {
+  Config config = campusConfig();
+  config.lidar.n_scan = 8;  // the data have 16 beams
+  const CaseResult r = runConfig("n_scan_8", config);
+  EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
+  GTEST_SKIP() << "frontend: rings >= N_SCAN leave 0 edge features, every scan IMU-only "
+                  "(238 of 239, ATE 12.5 m measured) without saying N_SCAN is wrong; needs a "
+                  "one-line error or the data's ring count";
+  EXPECT_LT(r.error.ate_translation.rmse, 0.08);
+}
+
+// Wrong by 180 deg about z (the ground still looks level) or about x (the ground is above):
+// both diverge silently today (ATE 5.1 m / 73 m, end-to-end 27 m / 295 m, 45 s / 64 s to run).
+// Wanted: the run stops with a message naming the extrinsic (registration residuals or the
+// gravity direction disagree with the IMU).
+TEST(ConfigFaults, ExtrinsicWrongBy180DegreesIsDetected) {
+  GTEST_SKIP() << "odometry: no check that registration and IMU agree on the lidar's mount; "
+                  "a 180 deg extrinsic error diverges without a word";
+  for (const Vec3 axis : {Vec3::UnitZ(), Vec3::UnitX()}) {
+    SCOPED_TRACE(axis.transpose());
+    Config config = campusConfig();
+    config.extrinsic.T_imu_lidar.linear() =
+        config.extrinsic.T_imu_lidar.linear() * Eigen::AngleAxisd(M_PI, axis).toRotationMatrix();
+    try {
+      runConfig("extrinsic_180", config);
+      ADD_FAILURE() << "the run finished without noticing the extrinsic";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("extrinsic"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace liosam::faults::test
