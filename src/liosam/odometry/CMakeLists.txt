@@ -4,6 +4,10 @@ liosam_module(odometry
 liosam_test(odometry_test
   SOURCES factors_test.cpp sliding_window_test.cpp
   DEPS liosam_odometry)
+# On scenarios simulated in memory; see each test for its cost.
+liosam_test(odometry_sim_test
+  SOURCES sim_run.cpp odometry_sim_test.cpp
+  DEPS liosam_odometry liosam_sim)
 liosam_benchmark(odometry_benchmark
   SOURCES sliding_window_benchmark.cpp
   DEPS liosam_odometry)

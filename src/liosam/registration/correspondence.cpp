@@ -45,10 +45,12 @@ bool fitLine(const NeighborCache::Points& points, int n, const AssociationParams
   return true;
 }
 
-/// LOAM's plane test: no neighbour farther than plane_max_deviation from the PCA plane.
+/// LOAM's plane test (no neighbour farther than plane_max_deviation from the PCA plane), on
+/// neighbours that spread in two directions.
 bool fitPlane(const NeighborCache::Points& points, int n, const AssociationParams& params,
               Eigen::Vector3d* normal, double* offset) {
   const Scatter s = scatterOf(points, n);
+  if (!(s.eigenvalues(1) >= params.plane_min_spread * s.eigenvalues(2))) return false;
   *normal = s.eigenvectors.col(0).normalized();
   *offset = -normal->dot(s.mean);
   for (int i = 0; i < n; ++i) {

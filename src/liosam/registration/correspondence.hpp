@@ -3,7 +3,13 @@
 //  - an edge point is matched to the line through its 5 nearest edge-map points when their
 //    scatter is line-like (largest eigenvalue > edge_eigen_ratio x the middle one);
 //  - a planar point is matched to the plane fitted (PCA) through its 5 nearest planar-map
-//    points, unless one of them lies more than plane_max_deviation off that plane.
+//    points, unless one of them lies more than plane_max_deviation off that plane, or they
+//    do not span a plane: middle eigenvalue below plane_min_spread x the largest. (Added to
+//    LOAM's rules: on a sparse map, e.g. one VLP-16 scan, the 5 nearest ground points often
+//    lie on one ring, a line, whose "plane" normal is any direction across the line. Such
+//    matches cost nothing where the map was scanned from and pull the pose along the ground
+//    as soon as the sensor moves; on the simulator's drive they were most of the plane
+//    matches at the start and made the odometry diverge.)
 // All 5 neighbours lie within max_neighbor_distance (1 m, LIO-SAM's test on the 5th).
 //
 // Residuals (metres, world frame), for p = T_world_lidar * point_lidar:
@@ -51,6 +57,7 @@ struct AssociationParams {
                                        // at most the map's search radius
   double edge_eigen_ratio = 3.0;     // lambda1 > ratio * lambda2
   double plane_max_deviation = 0.2;  // m
+  double plane_min_spread = 0.05;    // lambda2 >= spread * lambda3 (PCA, ascending)
   double kernel_scale = 0.1;         // m, Cauchy scale
   double max_residual = 1.0;         // m
   bool parallel = true;  // TBB over points, same result as sequential; 1.8x faster with a

@@ -69,5 +69,30 @@ TEST(Associator, MatchesTheLoamRules) {
   EXPECT_NEAR(c.planes[0].weight, robustWeight(0.1, AssociationParams{}.kernel_scale), 1e-6);
 }
 
+TEST(Associator, NeighboursOnALineAreNoPlane) {
+  // One lidar ring on flat ground: the 5 nearest map points of a ground point are collinear,
+  // so a PCA "plane" through them could be tilted any way about the ring.
+  LocalMapParams params;
+  params.max_keyframes = 0;
+  LocalMap ring_map(params), two_rings(params);
+  PointCloud ring, rings;
+  for (int i = -10; i <= 10; ++i) {
+    ring.emplace_back(0.2f * i, 5.f, -1.f);
+    rings.emplace_back(0.2f * i, 5.f, -1.f);
+    rings.emplace_back(0.2f * i + 0.1f, 5.4f, -1.f);
+  }
+  ring_map.addKeyframe(0, {}, ring);
+  two_rings.addKeyframe(0, {}, rings);
+  const PointCloud planes = {{0.05f, 5.2f, -0.98f}};
+  EXPECT_TRUE(findCorrespondences(ring_map, {}, planes, Pose::Identity()).planes.empty());
+  const Correspondences c = findCorrespondences(two_rings, {}, planes, Pose::Identity());
+  ASSERT_EQ(c.planes.size(), 1u);
+  EXPECT_NEAR(std::abs(c.planes[0].normal.z()), 1.0, 1e-6);
+  // Without the spread test (LOAM's rules alone) the single ring gives a match.
+  AssociationParams loam;
+  loam.plane_min_spread = 0.0;
+  EXPECT_EQ(findCorrespondences(ring_map, {}, planes, Pose::Identity(), loam).planes.size(), 1u);
+}
+
 }  // namespace
 }  // namespace liosam::registration
