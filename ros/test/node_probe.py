@@ -6,8 +6,10 @@
   node_probe.py record OUT.json READY_FILE                   count the node's outputs until SIGINT
   node_probe.py rviz-topics RVIZ_FILE                        every topic RViz shows is advertised
   node_probe.py save-map NODE FOLDER RESOLUTION              call lio_sam/save_map into FOLDER
-  node_probe.py bag-stats BAG OUT.json                       IMU stamps and scan count
+  node_probe.py bag-stats BAG GPS_TOPIC OUT.json             IMU stamps, scan and GPS counts
   node_probe.py check PROBE.json SUMMARY.json BAG_STATS.json IMU_RATE MAX_DROPS
+  node_probe.py check-graph PROBE.json SUMMARY.json OFFLINE_SUMMARY.json
+                                                             GPS and loop factors as offline, loop markers
 """
 import json
 import os
@@ -57,7 +59,19 @@ def record(out_path, ready_file):
 
     rospy.init_node("node_probe", anonymous=True, disable_signals=True)
     data = {"imu_odometry_stamps": [], "mapping_stamps": [], "lag": [], "latency": [],
-            "path_lengths": [], "clouds": {}, "tf": {}, "tf_static": []}
+            "path_lengths": [], "clouds": {}, "tf": {}, "tf_static": [], "loop_segments": []}
+    marker_array = []  # the MarkerArray class, built from the publisher's definition
+
+    def count_loops(msg):
+        # No Python visualization_msgs package needed: the class comes from the definition the
+        # publisher sends in its connection header, as rostopic does for unknown types.
+        if not marker_array:
+            import genpy.dynamic
+            header = msg._connection_header
+            marker_array.append(genpy.dynamic.generate_dynamic(header["type"], header["message_definition"])[header["type"]])
+        markers = marker_array[0]().deserialize(msg._buff).markers
+        edges = [m for m in markers if m.ns == "loop_edges"]
+        data["loop_segments"].append(len(edges[0].points) // 2 if edges else -1)
 
     def count_tf(msg):
         for t in msg.transforms:
@@ -89,6 +103,7 @@ def record(out_path, ready_file):
         rospy.Subscriber("/tf", TFMessage, count_tf, queue_size=100000, tcp_nodelay=True),
         rospy.Subscriber("/tf_static", TFMessage, keep_static, queue_size=10),
     ]
+    subs.append(rospy.Subscriber("lio_sam/mapping/loop_closure_constraints", rospy.AnyMsg, count_loops, queue_size=100))
     for name in ("cloud_registered", "map_local", "map_global"):
         subs.append(rospy.Subscriber("lio_sam/mapping/" + name, PointCloud2, cloud_counter(name), queue_size=10))
 
@@ -132,18 +147,22 @@ def save_map(node, folder, resolution):
     return 0 if response.success else 1
 
 
-def bag_stats(bag_path, out_path):
+def bag_stats(bag_path, gps_topic, out_path):
     import rosbag
-    imu_stamps, scans = [], 0
+    imu_stamps, scans, gps = [], 0, 0
+    gps_topic = gps_topic.lstrip("/")
     with rosbag.Bag(bag_path) as bag:
-        for topic, msg, _ in bag.read_messages(topics=["imu_raw", "/imu_raw", "points_raw", "/points_raw"]):
+        topics = [t for name in ("imu_raw", "points_raw", gps_topic) for t in (name, "/" + name)]
+        for topic, msg, _ in bag.read_messages(topics=topics):
             if topic.lstrip("/") == "imu_raw":
                 imu_stamps.append(msg.header.stamp.to_sec())
+            elif topic.lstrip("/") == gps_topic:
+                gps += 1
             else:
                 scans += 1
     with open(out_path, "w") as f:
-        json.dump({"imu": len(imu_stamps), "scans": scans, "imu_stamps": imu_stamps}, f)
-    print("bag: %d IMU samples, %d scans" % (len(imu_stamps), scans))
+        json.dump({"imu": len(imu_stamps), "scans": scans, "gps": gps, "imu_stamps": imu_stamps}, f)
+    print("bag: %d IMU samples, %d scans, %d GPS fixes on '%s'" % (len(imu_stamps), scans, gps, gps_topic))
     return 0
 
 
@@ -169,6 +188,14 @@ def check(probe_path, summary_path, bag_stats_path, imu_rate, max_drops):
                         % (len(imu), summary["imu_odometry_published"], len(expected)))
     if summary["imu_received"] != bag["imu"]:
         failures.append("node received %d IMU samples, bag has %d" % (summary["imu_received"], bag["imu"]))
+    # GPS is never dropped either: every fix reaches the graph.
+    graph_gps = summary["graph"]["gps"]
+    print("gps: bag %d, received %d, unusable %d, late %d; graph received %d, factors added %d, rejected %d"
+          % (bag["gps"], summary["gps_received"], summary["gps_unusable"], summary["gps_late"],
+             graph_gps["received"], graph_gps["added"], graph_gps["rejected"]))
+    if summary["gps_received"] != bag["gps"] or graph_gps["received"] != bag["gps"] or summary["gps_unusable"]:
+        failures.append("GPS: bag %d, node received %d (%d unusable), graph received %d"
+                        % (bag["gps"], summary["gps_received"], summary["gps_unusable"], graph_gps["received"]))
     # Mapping odometry: one per processed scan; every scan either processed, dropped or
     # waiting for the IMU to initialize.
     processed, dropped = summary["scans_processed"], summary["scans_dropped"]
@@ -209,14 +236,38 @@ def check(probe_path, summary_path, bag_stats_path, imu_rate, max_drops):
     return 1 if failures else 0
 
 
+def check_graph(probe_path, summary_path, offline_summary_path):
+    """The node's graph as the offline run's (GPS and loop factors), and its loops drawn."""
+    probe = json.load(open(probe_path))
+    node = json.load(open(summary_path))["graph"]
+    offline = json.load(open(offline_summary_path))["graph"]
+    failures = []
+    loops, segments = node["loops"]["added"], probe["loop_segments"]
+    print("graph: node %d loops, %d GPS factors, %d corrections; offline %d loops, %d GPS factors, %d corrections;"
+          " %d marker messages, last with %s loop segments"
+          % (loops, node["gps"]["added"], node["corrections"], offline["loops"]["added"], offline["gps"]["added"],
+             offline["corrections"], len(segments), segments[-1] if segments else "no"))
+    if offline["loops"]["added"] == 0:
+        failures.append("the offline run found no loop: the bag does not test loop closure")
+    for what in ("loops", "gps"):
+        if node[what]["added"] != offline[what]["added"]:
+            failures.append("%s factors: node %d, offline %d" % (what, node[what]["added"], offline[what]["added"]))
+    if not segments or segments[-1] != loops:
+        failures.append("loop markers: last message shows %s segments for %d loops" % (segments[-1:] or "no", loops))
+    for f in failures:
+        print("FAIL:", f)
+    return 1 if failures else 0
+
+
 def main(argv):
     commands = {"wait-master": lambda a: wait_master(a[0]),
                 "wait-subscribed": lambda a: wait_subscribed(a[0], a[1], a[2:]),
                 "record": lambda a: record(a[0], a[1]),
                 "rviz-topics": lambda a: rviz_topics(a[0]),
                 "save-map": lambda a: save_map(a[0], a[1], a[2]),
-                "bag-stats": lambda a: bag_stats(a[0], a[1]),
-                "check": lambda a: check(*a)}
+                "bag-stats": lambda a: bag_stats(a[0], a[1], a[2]),
+                "check": lambda a: check(*a),
+                "check-graph": lambda a: check_graph(*a)}
     if len(argv) < 2 or argv[1] not in commands:
         print(__doc__)
         return 2

@@ -1,31 +1,35 @@
 #!/usr/bin/env bash
 # liosam_node end to end: its own ROS master on a free loopback port, the node, and
-# `rosbag play` of a simulated 20 s campus bag, in three runs:
-#   1x, default queue (3 scans)    must drop nothing and match the offline run
-#   4x, queue deep enough for all   nothing can be dropped: must match the offline run
-#   4x, queue of 1 scan             may drop scans (counted), never IMU samples; savePCD set,
-#                                   so the map is saved at exit into $HOME/savePCDDirectory
+# `rosbag play` of simulated campus bags (with GPS), in three runs:
+#   1x, default queue (3 scans)    20 s bag: must drop nothing and match the offline run
+#   4x, queue of 1 scan             20 s bag: may drop scans (counted), never IMU samples or GPS
+#                                   fixes; savePCD set, so the map is saved at exit into
+#                                   $HOME/savePCDDirectory
+#   4x, queue deep enough for all   58 s, 75 m loop (campus --scale 0.06): loops and GPS
+#                                   factors as offline, loop markers, the offline trajectory,
+#                                   and the keyframes saved at exit at the offline graph poses
 # Checks per run: odometry/imu at the IMU rate with one message per IMU sample, one mapping
 # odometry per processed scan, every scan accounted for (processed / dropped / before
-# initialization), path and clouds published, a clean exit; where no scan is dropped, the
-# node's trajectory ATE within ATE_MARGIN of the offline `liosam run` ATE (and whether the
-# trajectories are identical). In the first run also: every RViz topic is advertised and
-# save_map writes without touching existing files. Master, node and helper are stopped on
-# exit, pass or fail.
+# initialization), every GPS fix received and given to the graph, path and clouds published,
+# a clean exit; where no scan may be dropped, the node's trajectory file identical to the
+# offline `liosam run`'s trajectory_online.tum (the estimate at processing time, what the node
+# publishes). In the first run also: every RViz topic is advertised and save_map writes
+# without touching existing files. Master, node and helper are stopped on exit, pass or fail.
 #   node_test.sh LIOSAM_NODE LIOSAM_CLI
-# Environment: ATE_MARGIN (0.01 m), KEEP=1 (keep the work folder),
-#   MEASURE="1 2 4 8 12": instead of the runs above, play at each rate with the default queue
-#   and report drops and delays only.
+# Environment: KEEP=1 (keep the work folder),
+#   MEASURE="1 2 4 8 12": instead of the runs above, play the campus bag at each rate with the
+#   default queue and report drops and delays only; MEASURE_DURATION (20 s) its length.
+# Cost: about 2.5 min on 2 busy cores (simulating and running the loop bag offline ~1 min).
 set -euo pipefail
 node_bin=$(realpath "$1")
 cli=$(realpath "$2")
 here=$(cd "$(dirname "$0")" && pwd)
 probe="/usr/bin/python3 $here/node_probe.py"
-ate_margin=${ATE_MARGIN:-0.01}
+# RATE:QUEUE:EXPECT:SAVE:BAG; EXPECT same = no drop allowed and the offline trajectory.
 if [ -n "${MEASURE:-}" ]; then
-  runs=$(for r in $MEASURE; do echo "$r:3:report"; done)
+  runs=$(for r in $MEASURE; do echo "$r:3:report::campus"; done)
 else
-  runs="1:3:same 4:100000:same 4:1:drops:save"
+  runs="1:3:same::campus 4:1:drops:save:campus 4:100000:same:save:loop"
 fi
 
 for tool in rosmaster rosbag rosparam roslaunch /usr/bin/python3; do
@@ -67,17 +71,20 @@ case "$launched" in
   *) echo "FAIL: run.launch starts '$launched', not $node_bin"; exit 1 ;;
 esac
 
-echo "== simulate and run offline"
-"$cli" simulate --scenario campus --duration 20 --out "$work/sim" > "$work/simulate.log" 2>&1
-bag=$(ls "$work"/sim/*.bag)
-"$cli" run --bag "$bag" --config "$work/sim/params.yaml" --out "$work/offline" --quiet > "$work/offline.log" 2>&1
-"$cli" eval --gt "$work/sim/groundtruth.tum" --est "$work/offline/trajectory_online.tum" --json "$work/offline/eval.json" > /dev/null
 ate() { /usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["ate_translation_m"]["rmse"])' "$1"; }
-offline_ate=$(ate "$work/offline/eval.json")
-offline_scans=$(wc -l < "$work/offline/trajectory_online.tum")
-echo "offline: $offline_scans scans, ATE $offline_ate m"
-$probe bag-stats "$bag" "$work/bag_stats.json"
-imu_rate=$(/usr/bin/python3 -c 'import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))["lio_sam"].get("imuRate", 200))' "$work/sim/params.yaml")
+yaml_key() { /usr/bin/python3 -c 'import yaml,sys; print(yaml.safe_load(open(sys.argv[1]))["lio_sam"].get(sys.argv[2], sys.argv[3]))' "$@"; }
+prepare() {  # prepare NAME SIMULATE_ARGS...: $work/NAME/{sim,offline,bag_stats.json}
+  local name=$1 dir="$work/$1"; shift
+  echo "== simulate $name ($*) and run offline"
+  mkdir -p "$dir"
+  "$cli" simulate --scenario campus "$@" --out "$dir/sim" > "$dir/simulate.log" 2>&1
+  "$cli" run --bag "$dir"/sim/*.bag --config "$dir/sim/params.yaml" --out "$dir/offline" --quiet > "$dir/offline.log" 2>&1
+  "$cli" eval --gt "$dir/sim/groundtruth.tum" --est "$dir/offline/trajectory_online.tum" --json "$dir/offline/eval.json" > /dev/null
+  echo "offline: $(wc -l < "$dir/offline/trajectory_online.tum") scans, ATE $(ate "$dir/offline/eval.json") m (online estimate)"
+  $probe bag-stats "$dir"/sim/*.bag "$(yaml_key "$dir/sim/params.yaml" gpsTopic odometry/gps)" "$dir/bag_stats.json"
+}
+prepare campus --duration "${MEASURE_DURATION:-20}"
+[ -n "${MEASURE:-}" ] || prepare loop --scale 0.06
 
 echo "== ROS master on port $port"
 rosmaster --core -p "$port" > "$work/master.log" 2>&1 &
@@ -95,24 +102,28 @@ expect_config_error "no parameters under '/lio_sam'" __name:=bad_node
 printf 'lio_sam:\n  N_SCAN: 0\n' > "$work/bad.yaml"
 expect_config_error "lio_sam/N_SCAN" __name:=bad_node "_config_file:=$work/bad.yaml"
 
-rosparam load "$work/sim/params.yaml"   # LIO-SAM's way: the file's lio_sam: key -> /lio_sam/...
 rosparam set /use_sim_time true         # lag = ROS (bag) time - stamp, with rosbag play --clock
 
 failures=0
 first=1
 for run in $runs; do
-  IFS=: read -r rate queue expect save <<< "$run"
+  IFS=: read -r rate queue expect save name <<< "$run"
+  dir="$work/$name"
+  bag=$(ls "$dir"/sim/*.bag)
+  rosparam delete /lio_sam 2>/dev/null || true
+  rosparam load "$dir/sim/params.yaml"   # LIO-SAM's way: the file's lio_sam: key -> /lio_sam/...
   if [ "$save" = save ]; then
     rosparam set /lio_sam/savePCD true
-    rosparam set /lio_sam/savePCDDirectory /exit_map/  # LIO-SAM: relative to $HOME
+    rosparam set /lio_sam/savePCDDirectory "/exit_map_$name/"  # LIO-SAM: relative to $HOME
   fi
-  out="$work/run_${rate}x_q$queue"
+  imu_rate=$(yaml_key "$dir/sim/params.yaml" imuRate 200)
+  out="$work/run_${name}_${rate}x_q$queue"
   mkdir -p "$out"
-  echo "== ${rate}x, up to $queue queued scans"
+  echo "== $name bag at ${rate}x, up to $queue queued scans"
   HOME="$work" "$node_bin" __name:=liosam_node "_trajectory_file:=$out/trajectory.tum" \
     "_summary_file:=$out/summary.json" "_max_queued_scans:=$queue" > "$out/node.log" 2>&1 &
   node_pid=$!
-  $probe wait-subscribed /liosam_node 30 points_raw imu_raw
+  $probe wait-subscribed /liosam_node 30 points_raw imu_raw "$(yaml_key "$dir/sim/params.yaml" gpsTopic odometry/gps)"
   $probe record "$out/probe.json" "$out/probe.ready" > "$out/probe.log" 2>&1 &
   probe_pid=$!
   for _ in $(seq 300); do [ -e "$out/probe.ready" ] && break; sleep 0.1; done
@@ -147,20 +158,27 @@ for run in $runs; do
   stop "$probe_pid" || true
   probe_pid=""
   if [ $node_code -ne 0 ]; then echo "FAIL: node exited with $node_code"; tail -20 "$out/node.log"; failures=$((failures + 1)); continue; fi
+  exit_map="$work/exit_map_$name"
   if [ "$save" = save ]; then
-    [ -s "$work/exit_map/map_cloud.pcd" ] && [ -s "$work/exit_map/keyframes.tum" ] && echo "map saved at exit into $work/exit_map" \
+    [ -s "$exit_map/map_cloud.pcd" ] && [ -s "$exit_map/keyframes.tum" ] && echo "map saved at exit into $exit_map" \
       || { echo "FAIL: savePCD did not save the map at exit"; failures=$((failures + 1)); }
+  fi
+  if [ "$save" = save ] && [ "$expect" = same ]; then
+    # Path and maps at the graph's poses, corrections included, as `liosam run` saves them.
+    cmp -s "$exit_map/keyframes.tum" "$dir/offline/keyframes.tum" && echo "keyframes saved at exit identical to offline keyframes.tum" \
+      || { echo "FAIL: keyframes saved at exit differ from the offline graph poses"; failures=$((failures + 1)); }
   fi
 
   max_drops=$([ "$expect" = same ] && echo 0 || echo 1000000)
-  $probe check "$out/probe.json" "$out/summary.json" "$work/bag_stats.json" "$imu_rate" "$max_drops" || failures=$((failures + 1))
-  "$cli" eval --gt "$work/sim/groundtruth.tum" --est "$out/trajectory.tum" --json "$out/eval.json" > /dev/null
-  node_ate=$(ate "$out/eval.json")
-  same=$(cmp -s "$out/trajectory.tum" "$work/offline/trajectory_online.tum" && echo "identical to offline" || echo "differs from offline")
-  echo "ATE node $node_ate m vs offline $offline_ate m; trajectory $same"
-  if [ "$expect" = same ] && ! /usr/bin/python3 -c 'import sys; sys.exit(abs(float(sys.argv[1]) - float(sys.argv[2])) > float(sys.argv[3]))' \
-      "$node_ate" "$offline_ate" "$ate_margin"; then
-    echo "FAIL: ATE differs from the offline run by more than $ate_margin m"; failures=$((failures + 1))
+  $probe check "$out/probe.json" "$out/summary.json" "$dir/bag_stats.json" "$imu_rate" "$max_drops" || failures=$((failures + 1))
+  if [ "$name" = loop ]; then
+    $probe check-graph "$out/probe.json" "$out/summary.json" "$dir/offline/summary.json" || failures=$((failures + 1))
+  fi
+  "$cli" eval --gt "$dir/sim/groundtruth.tum" --est "$out/trajectory.tum" --json "$out/eval.json" > /dev/null
+  same=$(cmp -s "$out/trajectory.tum" "$dir/offline/trajectory_online.tum" && echo "identical to offline" || echo "differs from offline")
+  echo "ATE node $(ate "$out/eval.json") m vs offline $(ate "$dir/offline/eval.json") m; trajectory $same"
+  if [ "$expect" = same ] && [ "$same" != "identical to offline" ]; then
+    echo "FAIL: without drops the node's trajectory must be the offline trajectory_online.tum"; failures=$((failures + 1))
   fi
 done
 

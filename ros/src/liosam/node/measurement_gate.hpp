@@ -52,6 +52,8 @@ class MeasurementGate {
   std::size_t held() const { return held_.size(); }
   /// GPS fixes that came after a later-stamped measurement had been released.
   std::size_t lateGps() const { return late_gps_; }
+  /// The newest stamp released so far (-infinity before the first release).
+  double released() const { return released_; }
 
  private:
   /// Releases from the front what is at or before `up_to` or older than `older_than`.

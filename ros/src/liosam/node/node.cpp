@@ -179,17 +179,20 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
     scan_stats_.add(r);
   }
 
-  publishLoopMarkers(processed.system, r.stamp);
-  if (keyframes_.update(processed.system.keyframes(), processed.system.keyframePoses())) {
-    maps_->keyframesChanged(r.stamp);
-    const KeyframeSnapshot snapshot = keyframes_.snapshot();
-    path_pub_.publish(toPathMsg(snapshot, r.stamp, p.odom_frame));
-    if (r.keyframe_id && registered_pub_.getNumSubscribers() > 0) {
-      const StoredKeyframe& kf = snapshot.at(static_cast<std::size_t>(*r.keyframe_id));
-      registered_pub_.publish(toCloudMsg(registration::transformCloud(kf.clouds->cloud, kf.T_world_lidar),
-                                         r.stamp, p.odom_frame));
-    }
+  last_stamp_ = r.stamp;
+  publishKeyframes(processed.system, r.stamp);
+  if (r.keyframe_id && registered_pub_.getNumSubscribers() > 0) {
+    const StoredKeyframe kf = keyframes_.snapshot().at(static_cast<std::size_t>(*r.keyframe_id));
+    registered_pub_.publish(toCloudMsg(registration::transformCloud(kf.clouds->cloud, kf.T_world_lidar),
+                                       r.stamp, p.odom_frame));
   }
+}
+
+void LioSamNode::publishKeyframes(const pipeline::LioSamSystem& system, double stamp) {
+  publishLoopMarkers(system, stamp);
+  if (!keyframes_.update(system.keyframes(), system.keyframePoses())) return;
+  maps_->keyframesChanged(stamp);
+  path_pub_.publish(toPathMsg(keyframes_.snapshot(), stamp, setup_.params.odom_frame));
 }
 
 void LioSamNode::publishLoopMarkers(const pipeline::LioSamSystem& system, double stamp) {
@@ -258,6 +261,15 @@ void LioSamNode::shutdown() {
   imu_sub_.shutdown();
   gps_sub_.shutdown();
   estimator_->finish();
+  // The end of the stream may still have moved keyframes (the graph's last look for GPS):
+  // the path, the markers and the map saved below show the final graph.
+  if (!estimator_->failed()) {
+    try {
+      publishKeyframes(estimator_->system(), last_stamp_);
+    } catch (const std::exception& e) {
+      ROS_ERROR("liosam_node: final keyframes not published: %s", e.what());
+    }
+  }
   maps_->stop();
   service_spinner_->stop();
   save_map_srv_.shutdown();

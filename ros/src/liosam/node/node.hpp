@@ -81,6 +81,8 @@ class LioSamNode {
   void onResult(const ProcessedScan& processed);
   /// Loop markers when the graph gained a loop or moved the keyframes since the last call.
   void publishLoopMarkers(const pipeline::LioSamSystem& system, double stamp);
+  /// Path, maps and loop markers from the keyframes and graph poses of `system`.
+  void publishKeyframes(const pipeline::LioSamSystem& system, double stamp);
   /// Saves into the private parameter ~save_map_directory (else savePCDDirectory) with the
   /// voxel leaf ~save_map_resolution (else mapSaveLeafSize), both read at each call.
   bool onSaveMap(std_srvs::Trigger::Request& request, std_srvs::Trigger::Response& response);
@@ -102,8 +104,10 @@ class LioSamNode {
   std::atomic<std::size_t> imu_unusable_{0}, clouds_unusable_{0}, gps_unusable_{0},
       imu_odometry_published_{0};
 
-  // Processing thread only: what the loop markers last showed.
+  // Processing thread only (then shutdown, after it ended): what the loop markers last
+  // showed, the newest scan's stamp.
   std::size_t markers_loops_ = 0, markers_corrections_ = 0;
+  double last_stamp_ = 0.0;
   mutable std::mutex stats_mutex_;
   LagStats lag_, latency_;
   pipeline::RunStatistics scan_stats_;

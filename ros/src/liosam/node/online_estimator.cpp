@@ -42,8 +42,13 @@ void OnlineEstimator::run() {
         gate_.push(*imu, released);
         feed(released);
       } else if (auto* fix = std::get_if<GpsFix>(&*item)) {
+        const double fed_up_to = gate_.released();
         gate_.push(*fix, released);
-        late_gps_ = gate_.lateGps();
+        if (gate_.lateGps() > late_gps_) {
+          late_gps_ = gate_.lateGps();
+          spdlog::warn("GPS fix at t={:.6f} came after measurements up to t={:.6f} were fed: fed late "
+                       "({} so far)", fix->t, fed_up_to, late_gps_.load());
+        }
         feed(released);
       } else {
         auto& queued = std::get<QueuedScan>(*item);

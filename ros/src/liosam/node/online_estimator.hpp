@@ -50,6 +50,8 @@ class OnlineEstimator {
   graph::GraphCounters graphCounters() const;
   /// GPS fixes fed out of stamp order because they came too late (MeasurementGate::lateGps).
   std::size_t lateGps() const { return late_gps_; }
+  /// The estimator itself, for a last look once finish() has returned (the thread ended).
+  const pipeline::LioSamSystem& system() const { return system_; }
   /// True once the thread stopped on an exception (logged); it then consumes nothing more.
   bool failed() const { return failed_; }
   /// Scans not fed because their stamp was not after the previous scan's (a restarted
