@@ -79,14 +79,18 @@ LidarType parseLidarType(const config_keys::KeyReader& r) {
   return it->second;
 }
 
-/// A noise density must be >= 0; zero is clamped to a floor so no covariance is singular.
+/// A noise density must be >= 0. Zero is not a physical IMU (the estimator would trust it
+/// absolutely and diverge on the first real sample): it falls back to LIO-SAM's default for
+/// the key, with a warning.
 void noiseDensity(const config_keys::KeyReader& r, const char* key, double& value,
                   std::vector<std::string>& warnings) {
+  const double fallback = value;
   r.number(key, value);
   if (value < 0.0) throw ConfigError(fmt::format("{}: must be >= 0 (got {})", r.where(key), value));
   if (value == 0.0) {
-    value = ImuConfig::kNoiseFloor;
-    warnings.push_back(fmt::format("{}: zero noise clamped to {:g}", r.where(key), value));
+    value = fallback;
+    warnings.push_back(
+        fmt::format("{}: zero noise is not physical; using the default {:g}", r.where(key), value));
   }
 }
 

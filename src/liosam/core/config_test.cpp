@@ -188,10 +188,10 @@ TEST(Config, BadValuesNameTheKey) {
   expectError(withKey("lidarMinRange: 5\n  lidarMaxRange: 2"), "must exceed lidarMinRange");
 }
 
-TEST(Config, ZeroNoiseIsClampedWithAWarning) {
+TEST(Config, ZeroNoiseFallsBackToTheDefaultWithAWarning) {
   std::vector<std::string> warnings;
   const Config c = parseConfig(withKey("imuGyrBiasN: 0"), "t.yaml", &warnings);
-  EXPECT_DOUBLE_EQ(c.imu.gyr_bias_noise, ImuConfig::kNoiseFloor);
+  EXPECT_DOUBLE_EQ(c.imu.gyr_bias_noise, ImuConfig{}.gyr_bias_noise);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("imuGyrBiasN"), std::string::npos);
 }

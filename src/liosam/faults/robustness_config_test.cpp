@@ -24,15 +24,14 @@ CaseResult runConfig(const std::string& name, const Config& config) {
   return runCase(name, campus().bag, config, campus());
 }
 
-TEST(ConfigFaults, ZeroNoiseValuesAreFlooredWithAWarning) {
+TEST(ConfigFaults, ZeroNoiseValuesFallBackToTheDefaultsWithAWarning) {
   const std::string text = std::regex_replace(
       paramsText(), std::regex("(imu(AccNoise|GyrNoise|AccBiasN|GyrBiasN)): .*"), "$1: 0");
   std::vector<std::string> warnings;
   const Config config = parseConfig(text, "zero-noise params", &warnings);
   EXPECT_EQ(warnings.size(), 4u);
-  GTEST_SKIP() << "core/config: zero noise is floored at 1e-6, an IMU trusted without limit: "
-                  "the run diverges (ATE 3.0 m, end-to-end 22 m measured, 36 s); needs the "
-                  "default density (with the warning) or a ConfigError instead";
+  EXPECT_DOUBLE_EQ(config.imu.acc_noise, ImuConfig{}.acc_noise);
+  // Floored at 1e-6 instead, the run diverged (ATE 3.0 m, end-to-end 22 m).
   const CaseResult r = runConfig("zero_noise", config);
   EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
   EXPECT_LT(r.error.ate_translation.rmse, 0.08);

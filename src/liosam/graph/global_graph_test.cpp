@@ -138,7 +138,9 @@ TEST(GlobalGraph, GpsRemovesTheDriftAndAlignsTheEnuFrame) {
 TEST(GlobalGraph, KeyframesWaitForTheirFixes) {
   const Stream s;
   const std::vector<GpsFix> fixes = s.fixes(3);
-  GlobalGraph graph(gpsOnly());
+  GlobalGraphParams params = gpsOnly();
+  params.gps.max_time_gap = 0.5;  // the counts below are for this gap
+  GlobalGraph graph(params);
   std::vector<odometry::Keyframe> seen(s.keyframes.begin(), s.keyframes.begin() + 10);
   graph.update(seen);  // no fixes yet: nothing tried, the stream is not past them
   EXPECT_EQ(graph.counters().gps.rejectedTotal() + graph.counters().gps.added, 9u)

@@ -131,7 +131,7 @@ std::optional<LocalFix> GpsConverter::interpolate(double t, GpsRejection* reason
   if (after == fixes_.end() || after == fixes_.begin()) return fail(GpsRejection::NoNearbyFix);
   const LocalFix& b = *after;
   const LocalFix& a = *(after - 1);
-  if (t - a.t > params_.max_time_gap || b.t - t > params_.max_time_gap) {
+  if (b.t - a.t > params_.max_time_gap) {
     return fail(GpsRejection::NoNearbyFix);
   }
   const double noise = std::sqrt(largestVariance(a.covariance) + largestVariance(b.covariance));

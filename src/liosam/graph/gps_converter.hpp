@@ -14,7 +14,8 @@
 //    accept; any other covariance has its eigenvalues floored at min_variance, so no fix
 //    ever gets an infinite weight.
 //  - Interpolation to a keyframe time t: linear between the fixes just before and just after
-//    t, each at most max_time_gap away (NoNearbyFix otherwise), unless the two are further
+//    t, at most max_time_gap apart (NoNearbyFix otherwise: a hole in the fixes), unless the
+//    two are further
 //    apart than max_speed allows plus jump_sigmas of their noise (Jump). The covariance is
 //    interpolated linearly too.
 //  - gpsFactorGate: a fix is added only when the estimate's horizontal position variance
@@ -37,7 +38,7 @@ struct GpsConverterParams {
   double cov_threshold = 2.0;       // m^2 (GpsConfig::cov_threshold)
   double pose_cov_threshold = 25.0;  // m^2 (GpsConfig::pose_cov_threshold)
   double min_variance = 1e-4;       // m^2, floor of every fix's covariance eigenvalues
-  double max_time_gap = 0.5;        // s
+  double max_time_gap = 1.2;        // s between the two fixes around a keyframe (1 Hz receivers)
   double max_speed = 50.0;          // m/s, jump test
   double jump_sigmas = 5.0;
   double min_spacing = 5.0;         // m between added fixes

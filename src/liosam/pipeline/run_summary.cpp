@@ -55,18 +55,23 @@ nlohmann::json readStatsToJson(const io::ReadStats& s) {
           {"cloud_messages", s.clouds},
           {"gps_messages", s.gps},
           {"skipped_bad_messages", s.skipped_bad},
+          {"rewound", s.rewound},
+          {"stamped_ahead", s.stamped_ahead},
           {"backwards_stamps", s.backwards_stamps},
           {"zero_stamps", s.zero_stamps},
           {"late_messages", s.late},
           {"cloud_points_in", s.cloud_points_in},
-          {"cloud_points_dropped", s.cloud_points_dropped}};
+          {"cloud_points_dropped", s.cloud_points_dropped},
+          {"cloud_invalid_ring", s.cloud_invalid_ring}};
 }
 
 nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer) {
   const auto& s = buffer.stats();
   return {{"accepted", s.accepted},         {"duplicates", s.duplicates},
           {"out_of_order", s.out_of_order}, {"non_finite", s.non_finite},
-          {"gaps", s.gaps},                 {"longest_gap_s", s.longest_gap}};
+          {"gaps", s.gaps},                 {"longest_gap_s", s.longest_gap},
+          {"saturated", s.saturated},       {"measured_rate_hz", s.measured_rate},
+          {"rate_mismatch", s.rate_mismatch}};
 }
 
 nlohmann::json graphCountersToJson(const graph::GraphCounters& c) {
