@@ -152,9 +152,14 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   const auto& reg = result.registration;
   const int matched = reg.edge_correspondences + reg.plane_correspondences;
   std::optional<LidarMeasurement> lidar;
-  if (matched >= matcher_.min_correspondences && reg.iterations > 0 &&
-      static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid &&
-      static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid) {
+  // LIO-SAM skips a scan unless it has both enough edges and enough planes; here either
+  // kind suffices, since the estimator weighs the scan by its information: a corridor's
+  // scans have ~5 edges and ~700 plane matches, and skipping them left the IMU alone for
+  // minutes (the simulator's full corridor diverged by a kilometre).
+  const bool enough_features =
+      static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid ||
+      static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid;
+  if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enough_features) {
     lidar = LidarMeasurement{reg.T_world_lidar, kLidarInformationScale * reg.information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
     // counted. The estimator weighs every direction by the registration's information, so

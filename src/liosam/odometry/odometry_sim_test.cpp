@@ -1,4 +1,6 @@
 // LidarInertialOdometry on short simulated recordings (sim_run.hpp), against the truth.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "liosam/odometry/sim_run.hpp"
@@ -20,6 +22,33 @@ TEST(OdometrySim, DriveStartOfMotionStaysOnTheTruth) {
   EXPECT_EQ(run.counters.reinitializations, 0u);
   EXPECT_GT(run.scans.back().true_velocity.norm(), 5.0);  // the test covers real motion
   EXPECT_LT(run.maxPositionError(), 0.2);
+}
+
+// Biases after 30 s of a handheld walk (start still, then sharp turns), against the
+// simulator's own bias random walks. The gyro bias is the target (0.002 rad/s). Of
+// the accelerometer bias only the component along gravity at the still start is checked:
+// the two across it are indistinguishable from tilt while still, and the estimator has no
+// way yet to move the map's tilt once turns make them observable (their error stays near
+// the simulator's initial bias across gravity). Measured: gyro 0.00024 rad/s,
+// accelerometer along gravity 0.0004 m/s^2, in total 0.052 m/s^2 (the target is
+// 0.05). Cost: ~16 s.
+TEST(OdometrySim, WalkBiasesAfter30Seconds) {
+  sim::ScenarioOptions options;
+  options.name = "walking";
+  options.duration = 32.0;
+  const test::SimRun run = test::runScenario(options);
+  ASSERT_FALSE(run.scans.empty());
+  const test::SimRunScan& first = run.scans.front();
+  const Vec3 up_body = first.truth.linear().transpose() * Vec3::UnitZ();
+  int checked = 0;
+  for (const test::SimRunScan& s : run.scans) {
+    if (s.result.state.t - first.result.state.t < 30.0) continue;
+    const imu::ImuBias& b = s.result.state.bias;
+    EXPECT_LT((b.gyr - s.true_bias.gyr).norm(), 0.002) << "t=" << s.result.state.t;
+    EXPECT_LT(std::abs((b.acc - s.true_bias.acc).dot(up_body)), 0.005) << "t=" << s.result.state.t;
+    ++checked;
+  }
+  EXPECT_GT(checked, 5);
 }
 
 }  // namespace
