@@ -2,6 +2,8 @@
 //   rosparam load config/params.yaml && liosam_node [_trajectory_file:=traj.tum]
 // SIGINT/SIGTERM stop it cleanly: input stops, queued scans are processed, the summary is
 // written, then ROS shuts down. Exit code 0, 1 when processing failed, 2 for a bad config.
+#include <malloc.h>
+
 #include <atomic>
 #include <csignal>
 
@@ -18,6 +20,10 @@ void requestStop(int) { g_stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  // As the liosam program: keep the per-scan cloud buffers instead of returning them to the
+  // kernel after every scan (apps/main.cpp).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ros::init(argc, argv, "liosam_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
