@@ -71,7 +71,8 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   EXPECT_EQ(slurp(dir_ + "/run1/keyframes.tum"), slurp(dir_ + "/run2/keyframes.tum"));
 
   // Accuracy against ground truth. Measured on this recording: ATE 0.052 m, end-to-end
-  // 0.17 m (0.23 % of 75 m); the bounds leave about 2x margin.
+  // 0.17 m (0.23 % of 75 m) at 113e91b; ATE 0.068 m, end-to-end 0.23 m since the plane-match
+  // and scan-gate changes of 60c57c5/4bac3d5 (better on every full-length scenario).
   const eval::Result r = evaluate("run1");
   EXPECT_LT(r.ate_translation.rmse, 0.10);
   EXPECT_LT(r.end_to_end, 0.35);
@@ -91,7 +92,7 @@ TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
   const eval::Result sam = evaluate("loops");
   EXPECT_GE(summary["graph"]["loops"]["added"].get<int>(), 1);
   EXPECT_GE(summary["graph"]["corrections"].get<int>(), 1);
-  // Measured: end-to-end 0.17 m without loops, 0.0125 m with (14x); ATE 0.052 -> 0.013 m.
+  // Measured: end-to-end 0.23 m without loops, 0.012 m with (19x); ATE 0.068 -> 0.015 m.
   EXPECT_LT(sam.end_to_end * 5.0, odom.end_to_end);
   EXPECT_LT(sam.end_to_end, 0.04);
   EXPECT_LT(sam.ate_translation.rmse, odom.ate_translation.rmse);
