@@ -34,8 +34,9 @@ void addEvalCommand(CLI::App& app) {
       "eval", "Score a trajectory (TUM or KITTI) against ground truth: ATE, RPE, drift");
   cmd->add_option("--gt", args->gt, "ground-truth trajectory")->required()->check(CLI::ExistingFile);
   cmd->add_option("--est", args->est, "estimated trajectory")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--align", args->alignment, "se3 (default), sim3 or none")
-      ->check(CLI::IsMember({"se3", "sim3", "none"}));
+  cmd->add_option("--align", args->alignment,
+                  "se3 (default), sim3, yaw (4 DoF, for gravity-aligned frames) or none")
+      ->check(CLI::IsMember({"se3", "sim3", "yaw", "none"}));
   cmd->add_option("--json", args->json, "write the numbers as JSON here");
   cmd->add_option("--svg", args->svg, "write a picture (top view, error over time) here");
   cmd->add_option("--graph", args->graph,
@@ -46,9 +47,7 @@ void addEvalCommand(CLI::App& app) {
   cmd->callback([args] {
     guarded([&] {
       eval::Options options;
-      options.alignment = args->alignment == "sim3" ? eval::Alignment::Sim3
-                          : args->alignment == "none" ? eval::Alignment::None
-                                                      : eval::Alignment::SE3;
+      options.alignment = eval::parseAlignment(args->alignment);
       const Trajectory gt = readTrajectory(args->gt);
       const eval::Result result = eval::evaluate(gt, readTrajectory(args->est), options);
       eval::printTable(result, std::cout, args->est);

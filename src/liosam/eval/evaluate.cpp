@@ -63,7 +63,8 @@ Result evaluate(const Trajectory& gt, const Trajectory& est, const Options& opt)
       pe[i] = pairs[i].est.translation();
       pg[i] = pairs[i].gt.translation();
     }
-    r.align = umeyama(pe, pg, opt.alignment == Alignment::Sim3);
+    r.align = opt.alignment == Alignment::Yaw ? alignYaw(pe, pg)
+                                              : umeyama(pe, pg, opt.alignment == Alignment::Sim3);
   }
   std::vector<Pose> E(n), G(n);
   std::vector<double> dist(n, 0.0), ate_t(n), ate_r(n);

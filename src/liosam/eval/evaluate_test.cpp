@@ -56,6 +56,28 @@ TEST(Evaluate, ConstantOffsetWithoutAlignmentIsTheOffset) {
   EXPECT_NEAR(se3.align.t.x(), -1.0, 1e-9);
 }
 
+TEST(Evaluate, YawAlignmentKeepsTheRollOfAStraightNoisyPath) {
+  // A straight walk, the estimate turned by 40 deg about z and shifted, with centimetre
+  // position noise: SE(3) may roll the estimate about the line; yaw alignment cannot.
+  Trajectory gt, est;
+  const Pose moved = Pose(Eigen::Translation3d(3, -2, 0.5) * Eigen::AngleAxisd(0.7, Vec3::UnitZ()));
+  for (int i = 0; i < 200; ++i) {
+    Pose T = Pose::Identity();
+    T.translation() = Vec3(0.1 * i, 0.0, 0.0);
+    gt.push_back({0.1 * i, T});
+    Pose E = moved * T;
+    E.translation() += Vec3(0.0, 0.01 * std::sin(1.3 * i), 0.01 * std::cos(0.7 * i));
+    est.push_back({0.1 * i, E});
+  }
+  Options o;
+  o.alignment = Alignment::Yaw;
+  const Result yaw = evaluate(gt, est, o);
+  EXPECT_LT(yaw.ate_translation.rmse, 0.011);
+  EXPECT_LT(yaw.ate_rotation.max, 0.01);  // deg: only the yaw is estimated, and it is exact
+  EXPECT_EQ(parseAlignment("yaw"), Alignment::Yaw);
+  EXPECT_EQ(toString(Alignment::Yaw), "yaw");
+}
+
 TEST(Evaluate, RigidlyMovedEstimateAlignsToZeroAndRecoversTheMotion) {
   const Trajectory gt = curve(250, 0.1);
   const Pose M = makePose(30.0 * kPi / 180.0, Vec3(5.0, -3.0, 1.0));
