@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "liosam/eval/evaluate.hpp"
@@ -28,7 +30,9 @@ std::string slurp(const std::string& path) {
 class OfflineRunTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = (std::filesystem::temp_directory_path() / "liosam_offline_run_test").string();
+    // One folder per test process: ctest runs this binary's tests in parallel processes.
+    dir_ = (std::filesystem::temp_directory_path() /
+            ("liosam_offline_run_test_" + std::to_string(::getpid()))).string();
     std::filesystem::remove_all(dir_);
     // Campus scaled to a 75 m loop (58 s, 578 scans) that ends where it started.
     sim::ScenarioOptions options;
@@ -37,6 +41,7 @@ class OfflineRunTest : public ::testing::Test {
     bag_ = sim::simulateToDirectory(sim::makeScenario(options), dir_ + "/sim").bag_path;
   }
   /// LIO-odom (GPS and loops off) unless `loops`.
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   static nlohmann::json run(const std::string& out, bool loops = false) {
     RunOptions options;
     options.bag = bag_;
