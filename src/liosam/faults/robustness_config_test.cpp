@@ -62,15 +62,16 @@ TEST(ConfigFaults, NScanLargerThanTheDataIsHarmless) {
   EXPECT_LT(r.error.end_to_end, 0.4);
 }
 
-TEST(ConfigFaults, NScanSmallerThanTheDataIsReported) {
+TEST(ConfigFaults, NScanSmallerThanTheDataStopsTheRunNamingIt) {
   Config config = campusConfig();
   config.lidar.n_scan = 8;  // the data have 16 beams
-  const CaseResult r = runConfig("n_scan_8", config);
-  EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
-  GTEST_SKIP() << "frontend: rings >= N_SCAN leave 0 edge features, every scan IMU-only "
-                  "(238 of 239, ATE 12.5 m measured) without saying N_SCAN is wrong; needs a "
-                  "one-line error or the data's ring count";
-  EXPECT_LT(r.error.ate_translation.rmse, 0.08);
+  // Before: 238 of 239 scans IMU-only (rings >= N_SCAN dropped, no edges), ATE 12.5 m, silent.
+  try {
+    runConfig("n_scan_8", config);
+    FAIL() << "the run did not stop";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("set N_SCAN"), std::string::npos) << e.what();
+  }
 }
 
 // Wrong by 180 deg about z (the ground still looks level) or about x (the ground is above):

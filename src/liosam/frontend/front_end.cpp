@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "liosam/frontend/feature_extraction.hpp"
 #include "liosam/frontend/neighbourhood_features.hpp"
 #include "liosam/frontend/projection.hpp"
@@ -21,6 +23,7 @@ double msSince(Clock::time_point start) {
 }
 
 constexpr int kMaxRings = 1024;
+constexpr double kMaxShareBeyondNScan = 0.01;
 constexpr int kMaxColumns = 65536;
 
 void checkInputs(const LidarConfig& lidar, const Pose& T_imu_lidar, double stamp) {
@@ -119,6 +122,14 @@ FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
   } else {
     ProjectionCounts counts;
     projected = projectToRangeImage(points, lidar, &counts);
+    // A stray ring number is a bad point; many of them are a configuration error (LIO-SAM
+    // silently keeps only the first N_SCAN rings, which leaves too few features to track).
+    if (static_cast<double>(counts.ring_beyond_n_scan) > kMaxShareBeyondNScan * points.size()) {
+      throw std::invalid_argument(fmt::format(
+          "front end, scan at t={:.6f}: {} of {} points have a ring >= N_SCAN ({}; highest ring {}): "
+          "set N_SCAN to the lidar's number of beams",
+          scan.stamp, counts.ring_beyond_n_scan, points.size(), lidar.n_scan, counts.highest_ring));
+    }
     stats.invalid_points += counts.invalid;
     stats.out_of_range += counts.out_of_range;
     stats.skipped_ring += counts.skipped_ring;

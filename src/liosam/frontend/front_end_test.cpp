@@ -155,6 +155,19 @@ TEST(ProcessScan, RejectsAnUnusableConfigNamingTheScanTime) {
   EXPECT_THROW(processScan(scan, {}, broken, Config{}, std::nullopt), std::invalid_argument);
 }
 
+TEST(ProcessScan, NScanSmallerThanTheLidarIsAConfigurationError) {
+  const LidarScan scan = movingScan();  // 16 beams; one stray ring above is a bad point (above)
+  Config config;
+  config.lidar.n_scan = 8;
+  try {
+    processScan(scan, imuTrajectory(scan.stamp - 0.01, scan.stamp + 0.11), kImuLidar, config, std::nullopt);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("N_SCAN (8; highest ring 15)"), std::string::npos) << what;
+  }
+}
+
 TEST(ProcessScan, CloudsWithoutBeamStructureTakeTheRingFreePath) {
   LidarScan scan;
   scan.stamp = kStamp;

@@ -32,6 +32,10 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
         !usableTime(p.time, lidar.scan_period) || p.ring < 0 || p.ring >= lidar.n_scan) {
       ++counts->invalid;
+      if (p.ring >= lidar.n_scan) {
+        ++counts->ring_beyond_n_scan;
+        counts->highest_ring = std::max(counts->highest_ring, p.ring);
+      }
       continue;
     }
     const double range = rangeOf(p);

@@ -38,6 +38,8 @@ struct ProjectedScan {
 struct ProjectionCounts {
   std::size_t invalid = 0;  // non-finite coordinates, time non-finite or more than 2 scan
                             // periods from the stamp, or ring outside [0, n_scan)
+  std::size_t ring_beyond_n_scan = 0;  // of those: ring >= n_scan (N_SCAN smaller than the lidar)
+  int highest_ring = -1;
   std::size_t out_of_range = 0;   // outside [min_range, max_range]
   std::size_t skipped_ring = 0;   // ring dropped by downsample_rate
   std::size_t cell_conflicts = 0;  // farther points replaced in an occupied cell
