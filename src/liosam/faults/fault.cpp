@@ -13,16 +13,6 @@ Outcome unchanged(Record record) { return Outcome{{std::move(record)}, false}; }
 Outcome changed(Record record) { return Outcome{{std::move(record)}, true}; }
 Outcome dropped() { return Outcome{{}, true}; }
 
-void setStamp(io::SensorMessage& message, double stamp) {
-  std::visit([&](auto& d) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(d)>, LidarScan>) {
-      d.stamp = stamp;
-    } else {
-      d.t = stamp;
-    }
-  }, message.data);
-}
-
 Window windowOf(const FaultSpec& spec, double bag_start, double at, double length) {
   const double begin = bag_start + spec.number("at", at);
   const double span = spec.number("length", length);

@@ -28,9 +28,6 @@ Outcome unchanged(Record record);
 Outcome changed(Record record);
 Outcome dropped();
 
-/// Sets the header stamp of any kind of message.
-void setStamp(io::SensorMessage& message, double stamp);
-
 using Fault = std::function<Outcome(Record)>;
 
 /// One kind of fault: its name, its parameters with defaults, and how to build it from a spec

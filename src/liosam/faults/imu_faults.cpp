@@ -83,7 +83,7 @@ Fault stampJump(const FaultSpec& spec, double bag_start) {
   }
   return [from, by, topic](Record r) {
     if (!isTopic(r, topic) || r.message.stamp() < from) return unchanged(std::move(r));
-    setStamp(r.message, r.message.stamp() - by);
+    r.message.setStamp(r.message.stamp() - by);
     return changed(std::move(r));
   };
 }

@@ -100,13 +100,7 @@ void BagReader::Impl::readOne() {
   SensorMessage message{state.requested_name, std::move(*decoded.data)};
   if (message.stamp() == 0.0) {
     ++stats.zero_stamps;
-    std::visit([&](auto& d) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(d)>, LidarScan>) {
-        d.stamp = record;
-      } else {
-        d.t = record;
-      }
-    }, message.data);
+    message.setStamp(record);
     warn(state, where(topic, record) + ": header stamp is 0, using the record time");
   }
   const double stamp = message.stamp();
@@ -230,6 +224,12 @@ std::vector<TopicInfo> BagReader::topics() const {
   std::vector<TopicInfo> out;
   for (auto& [name, info] : by_name) out.push_back(std::move(info));
   return out;
+}
+
+bool BagReader::hasTopic(const std::string& topic) const {
+  const std::vector<TopicInfo> available = topics();
+  return std::any_of(available.begin(), available.end(),
+                     [&](const TopicInfo& t) { return withoutSlash(t.name) == withoutSlash(topic); });
 }
 
 void BagReader::selectTopics(const std::vector<std::string>& requested) {

@@ -70,6 +70,8 @@ class BagReader {
   const std::string& path() const;
   /// Every topic of the bag, sorted by name.
   std::vector<TopicInfo> topics() const;
+  /// Whether the bag has `topic` (with or without the leading '/').
+  bool hasTopic(const std::string& topic) const;
   /// Record-time span of the whole bag (0, 0 for an empty bag), for progress bars.
   double startTime() const;
   double endTime() const;

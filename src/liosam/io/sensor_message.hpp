@@ -26,6 +26,18 @@ struct SensorMessage {
         },
         data);
   }
+  /// Replaces the header stamp.
+  void setStamp(double stamp) {
+    std::visit(
+        [&](auto& d) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(d)>, LidarScan>) {
+            d.stamp = stamp;
+          } else {
+            d.t = stamp;
+          }
+        },
+        data);
+  }
 };
 
 }  // namespace liosam::io

@@ -20,15 +20,12 @@ namespace {
 std::vector<std::string> inputTopics(const Config& config, const io::BagReader& reader) {
   std::vector<std::string> topics = {config.topics.point_cloud, config.topics.imu};
   if (!config.gps.enable) return topics;
-  const auto bare = [](const std::string& t) { return t.empty() || t[0] != '/' ? t : t.substr(1); };
-  for (const io::TopicInfo& t : reader.topics()) {
-    if (bare(t.name) == bare(config.topics.gps)) {
-      topics.push_back(config.topics.gps);
-      return topics;
-    }
+  if (reader.hasTopic(config.topics.gps)) {
+    topics.push_back(config.topics.gps);
+  } else {
+    spdlog::warn("bag '{}' has no GPS topic '{}' (gpsTopic): running without GPS factors",
+                 reader.path(), config.topics.gps);
   }
-  spdlog::warn("bag '{}' has no GPS topic '{}' (gpsTopic): running without GPS factors",
-               reader.path(), config.topics.gps);
   return topics;
 }
 
