@@ -69,6 +69,7 @@ class LidarInertialOdometry {
 
   void addImu(const ImuSample& sample);
   void addScan(const LidarScan& scan);
+  void addScan(LidarScan&& scan) { pending_.push_back(std::move(scan)); }
   /// Processes the queued scans that the IMU now covers (all of them when `flush`).
   std::vector<ScanResult> process(bool flush = false);
 

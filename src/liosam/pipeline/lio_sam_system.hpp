@@ -47,6 +47,9 @@ class LioSamSystem {
   std::size_t corrections() const { return corrections_; }
 
  private:
+  /// The graph takes the new keyframes (and GPS, loops); a correction goes to the odometry.
+  void updateGraph();
+
   Config config_;
   odometry::LidarInertialOdometry odometry_;
   graph::GlobalGraph graph_;
