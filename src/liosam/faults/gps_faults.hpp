@@ -1,5 +1,5 @@
 #pragma once
-// Faults of the GPS stream (see fault_types.cpp for the parameters). Geodetic fixes are
+// Faults of the GPS stream (see faultTypes() in fault.cpp for the parameters). Geodetic fixes are
 // moved on the WGS84 sphere of radius 6378137 m (exact enough for tens of metres).
 #include "liosam/faults/fault.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Faults of the IMU stream (see fault_types.cpp for the parameters).
+// Faults of the IMU stream (see faultTypes() in fault.cpp for the parameters).
 #include "liosam/faults/fault.hpp"
 
 namespace liosam::faults {
