@@ -6,6 +6,7 @@ liosam_module(graph
     pose_graph.cpp
     covariance_tracker.cpp
     gps_converter.cpp
+    gps_gate.cpp
     scan_context.cpp
     loop_closure.cpp
     graph_export.cpp
@@ -18,6 +19,7 @@ liosam_test(graph_test
     factors_test.cpp
     pose_graph_test.cpp
     gps_converter_test.cpp
+    gps_gate_test.cpp
     global_graph_test.cpp
     scan_context_test.cpp
     loop_closure_test.cpp

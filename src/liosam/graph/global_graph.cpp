@@ -31,7 +31,11 @@ GlobalGraphParams globalGraphParamsFrom(const Config& config) {
 GlobalGraph::GlobalGraph(const Config& config) : GlobalGraph(globalGraphParamsFrom(config)) {}
 
 GlobalGraph::GlobalGraph(const GlobalGraphParams& params)
-    : params_(params), graph_(params.graph), gps_(params.gps), loops_(params.loop) {}
+    : params_(params),
+      graph_(params.graph),
+      gps_(params.gps),
+      loops_(params.loop),
+      alignment_information_(params.graph.use_gps_elevation) {}
 
 void GlobalGraph::addGps(const GpsFix& fix) {
   if (params_.gps_enable) gps_.add(fix);
@@ -76,11 +80,62 @@ void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, 
 
 void GlobalGraph::addGpsFactor(int node, const LocalFix& fix) {
   graph_.addGps(node, fix.p_enu, fix.covariance);
-  const Mat3 R = yawRotation(graph_.gpsAlignment().yaw);
-  covariance_.gpsUpdate(node, R * fix.covariance * R.transpose(),
-                        params_.graph.use_gps_elevation ? 3 : 2);
+  const GpsAlignment alignment = graph_.gpsAlignment();
+  const Mat3 R = yawRotation(alignment.yaw);
+  // The solve's Huber kernel weighs a factor whose whitened residual r exceeds its scale k by
+  // k / r: the tracker takes the fix with the covariance the solve effectively gives it, or
+  // it would believe the estimate moved onto a far fix that only nudged it.
+  const int rows = params_.graph.use_gps_elevation ? 3 : 2;
+  const Vec3 residual =
+      fix.p_enu - R.transpose() * (poses_[static_cast<std::size_t>(node)].translation() - alignment.translation);
+  const double r = std::sqrt(mahalanobis2(residual, fix.covariance, rows));
+  const double down_weight = std::max(1.0, r / params_.graph.gps_huber);
+  covariance_.gpsUpdate(node, down_weight * R * fix.covariance * R.transpose(), rows);
   gps_.countAdded();
   last_gps_enu_ = fix.p_enu;
+  if (!last_gps_node_ || node > *last_gps_node_) last_gps_node_ = node;
+  alignment_information_.add(fix.p_enu, fix.covariance);
+}
+
+Vec3 GlobalGraph::positionAt(double t, double* extrapolated) const {
+  *extrapolated = 0.0;
+  const std::size_t n = times_.size();
+  if (n == 1) return poses_[0].translation();
+  // The segment [k-1, k] holding t, or the first / last segment outside the keyframes.
+  const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - times_.begin()), 1, n - 1);
+  const double t0 = times_[k - 1], t1 = times_[k];
+  const Vec3 p0 = poses_[k - 1].translation(), p1 = poses_[k].translation();
+  if (t > t1) *extrapolated = t - t1;
+  if (t < t0) *extrapolated = t0 - t;
+  if (t1 <= t0) return p1;
+  return p0 + (p1 - p0) * ((t - t0) / (t1 - t0));
+}
+
+std::optional<Vec3> GlobalGraph::gateRejection(int node, const LocalFix& fix) const {
+  const auto fixes = gps_.around(fix.t);
+  if (!fixes) return std::nullopt;
+  const GpsAlignment alignment = graph_.gpsAlignment();
+  const Mat3 Rt = yawRotation(alignment.yaw).transpose();
+  const Mat3 estimate = Rt * covariance_.positionCovariance(node) * Rt.transpose();
+  const double path_since_gps =
+      last_gps_node_ ? std::abs(path_[static_cast<std::size_t>(node)] -
+                                path_[static_cast<std::size_t>(*last_gps_node_)])
+                     : path_[static_cast<std::size_t>(node)];
+  const int rows = params_.graph.use_gps_elevation ? 3 : 2;
+  const double bound = rows == 3 ? params_.gps_gate.chi2_3d : params_.gps_gate.chi2_2d;
+  bool rejected = false;
+  for (const LocalFix& raw : {fixes->first, fixes->second}) {
+    double extrapolated = 0.0;
+    const Vec3 predicted = Rt * (positionAt(raw.t, &extrapolated) - alignment.translation);
+    const Mat3 S = raw.covariance + estimate +
+                   gateAllowance(params_.gps_gate, path_since_gps, extrapolated) +
+                   alignment_information_.predictionCovariance(predicted);
+    rejected = rejected || mahalanobis2(raw.p_enu - predicted, S, rows) > bound;
+  }
+  if (!rejected) return std::nullopt;
+  const Vec3 at_node = poses_[static_cast<std::size_t>(node)].translation();
+  return Vec3(fix.p_enu - Rt * (at_node - alignment.translation));
 }
 
 bool GlobalGraph::tryAlignment() {
@@ -136,6 +191,23 @@ bool GlobalGraph::processGps(double stream_time) {
     if (const auto rejection = gpsFactorGate(*fix, estimate_enu, last_gps_enu_, params_.gps)) {
       gps_.count(*rejection);
       continue;
+    }
+    if (params_.gps_gate.enable) {
+      const std::optional<Vec3> innovation = gateRejection(node, *fix);
+      const int rows = params_.graph.use_gps_elevation ? 3 : 2;
+      const bool was_open = gate_streak_.open();
+      if (!innovation) {
+        gate_streak_.reset();
+      } else if (!gate_streak_.reject(*innovation, fix->covariance, t,
+                                      path_[static_cast<std::size_t>(node)], params_.gps_gate, rows)) {
+        gps_.count(GpsRejection::Innovation);
+        continue;
+      } else if (!was_open) {
+        spdlog::info("GPS: fixes up to t={:.3f} disagreed with the estimate consistently over >= {:.0f} m "
+                     "and {:.0f} s (now by {:.1f} m): taken, the estimate drifted",
+                     t, params_.gps_gate.reopen_distance, params_.gps_gate.reopen_time,
+                     innovation->head(rows).norm());
+      }
     }
     addGpsFactor(node, *fix);
     added = true;

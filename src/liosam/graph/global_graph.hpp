@@ -9,7 +9,8 @@
 // update() adds the keyframes it has not seen, tries GPS factors for keyframes whose fixes
 // have arrived (a keyframe waits until a fix newer than it exists, or until the stream is
 // max_time_gap past it), runs loop detection at LoopConfig::frequency of stream time, and
-// re-solves the whole graph when a GPS or loop factor was added. When only odometry came,
+// re-solves the whole graph when a GPS or loop factor was added. Once the ENU frame is
+// aligned, a fix must also agree with the estimate (innovation gate, gps_gate.hpp). When only odometry came,
 // nothing is solved: each new node is placed on its odometry factor, which is optimal.
 //
 // Consistency with the odometry: the relative motion of a new keyframe is read from the
@@ -27,6 +28,7 @@
 #include "liosam/core/config.hpp"
 #include "liosam/graph/covariance_tracker.hpp"
 #include "liosam/graph/gps_converter.hpp"
+#include "liosam/graph/gps_gate.hpp"
 #include "liosam/graph/loop_closure.hpp"
 #include "liosam/graph/pose_graph.hpp"
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
@@ -40,6 +42,7 @@ struct GlobalGraphParams {
   PoseGraphParams graph;
   InformationBounds odometry_bounds;
   GpsConverterParams gps;
+  GpsGateParams gps_gate;  // once aligned, fixes far from the estimate are rejected
   LoopClosureParams loop;
   double loop_period = 1.0;  // s of stream time between loop searches (1 / LoopConfig::frequency; 0 = every keyframe)
   /// Fixes are collected until their horizontal spread (largest distance from their
@@ -91,6 +94,12 @@ class GlobalGraph {
   bool processGps(double stream_time);
   bool tryAlignment();
   void addGpsFactor(int node, const LocalFix& fix);
+  /// gps_gate.hpp: nullopt when both fixes around the keyframe's time agree with the
+  /// estimate, else the innovation (ENU) of `fix`, the one interpolated from them.
+  std::optional<Vec3> gateRejection(int node, const LocalFix& fix) const;
+  /// The estimated position (map) at time t: linear between the keyframes around t, at
+  /// constant velocity past the newest (then `extrapolated` is how far, s).
+  Vec3 positionAt(double t, double* extrapolated) const;
   /// Loop search for the newest keyframe when the period has passed; whether one was added.
   bool processLoops(const std::vector<odometry::Keyframe>& keyframes);
 
@@ -105,6 +114,9 @@ class GlobalGraph {
   std::size_t gps_next_ = 0;   // first keyframe not yet tried for GPS
   std::vector<std::pair<int, LocalFix>> gps_pending_;  // before the alignment
   std::optional<Vec3> last_gps_enu_;
+  std::optional<int> last_gps_node_;  // keyframe of the newest GPS factor
+  GpsAlignmentInformation alignment_information_;
+  RejectionStreak gate_streak_;
   std::vector<Pose> poses_;           // current estimate
   std::vector<Pose> reported_poses_;  // as last reported by update() == true
   GraphCounters counters_;

@@ -16,16 +16,16 @@ const Pose kImuLidar = [] {
 }();
 
 /// Keyframes along the drifting odometry of the 200 m square, one per second, without
-/// clouds (GPS only), with a registration information of sigma 1 cm / 2 mrad and a
-/// random-walk drift of that size.
+/// clouds (GPS only), with a registration information of sigma 1 cm / 2 mrad, a random-walk
+/// drift of that size and a systematic yaw drift of `yaw_per_metre`.
 struct Stream {
   std::vector<Pose> truth = test_paths::square(50.0, 1.0);
   std::vector<odometry::Keyframe> keyframes;
   GpsAlignment enu_in_map{1.0, Vec3(20.0, -5.0, 0.0)};
 
-  Stream() {
+  explicit Stream(double yaw_per_metre = 0.001) {
     const auto odom = test_paths::integrate(
-        truth.front(), test_paths::driftingOdometry(truth, 0.001, 0.005, 0.01, 0.002, 11));
+        truth.front(), test_paths::driftingOdometry(truth, yaw_per_metre, 0.005, 0.01, 0.002, 11));
     Matrix6d info = Matrix6d::Zero();
     info.diagonal() << Vec3::Constant(1e4), Vec3::Constant(1.0 / (0.002 * 0.002));
     for (std::size_t i = 0; i < odom.size(); ++i) {
@@ -133,6 +133,59 @@ TEST(GlobalGraph, GpsRemovesTheDriftAndAlignsTheEnuFrame) {
   const PoseGraphExport g = graph.exportGraph();
   EXPECT_EQ(g.vertices.size(), s.keyframes.size() + 1);
   EXPECT_EQ(g.edges.size(), s.keyframes.size() - 1 + c.gps.added);
+}
+
+/// The fixes of `s` without those in [keyframe from, keyframe to).
+std::vector<GpsFix> withOutage(const Stream& s, std::uint64_t seed, int from, int to) {
+  std::vector<GpsFix> out;
+  for (const GpsFix& f : s.fixes(seed))
+    if (f.t < s.keyframes[static_cast<std::size_t>(from)].t || f.t >= s.keyframes[static_cast<std::size_t>(to)].t)
+      out.push_back(f);
+  return out;
+}
+
+TEST(GlobalGraph, GoodFixesAfterALongOutageWithLargeDriftAreAccepted) {
+  // 120 m without fixes on an odometry drifting 1.5 mrad of yaw per metre (systematic):
+  // about 7 m off when the fixes return.
+  const Stream s(0.0015);
+  const std::vector<GpsFix> fixes = withOutage(s, 4, 40, 160);
+  GlobalGraph graph(gpsOnly());
+  int corrections = 0;
+  run(graph, s, fixes, &corrections);
+  EXPECT_EQ(graph.counters().gps[GpsRejection::Innovation], 0u);
+  EXPECT_LT(endError(graph.poses(), s.truth), 1.0);
+  // The odometry's random-walk covariance alone does not cover a systematic drift: without
+  // the allowance per metre travelled the same fixes are rejected.
+  GlobalGraphParams params = gpsOnly();
+  params.gps_gate.drift_per_metre = 0.0;
+  GlobalGraph narrow(params);
+  run(narrow, s, fixes, &corrections);
+  EXPECT_GT(narrow.counters().gps[GpsRejection::Innovation], 0u);
+}
+
+TEST(GlobalGraph, GateReopensWhenTheEstimateDriftedBeyondTheAllowance) {
+  // 3 mrad of yaw per metre over a 120 m outage: far beyond the allowance when fixes return.
+  const Stream s(0.003);
+  GlobalGraph graph(gpsOnly());
+  int corrections = 0;
+  run(graph, s, withOutage(s, 4, 20, 140), &corrections);
+  std::vector<Pose> odom;
+  for (const auto& kf : s.keyframes) odom.push_back(kf.T_world_imu);
+  const double odom_error = endError(odom, s.truth);
+  ASSERT_GT(odom_error, 15.0);
+  // Measured: odometry 17.7 m off at the end; 30 fixes rejected (35 s) before the streak
+  // reopened the gate, end error 1.3 m (10.9 m with the gate never reopening).
+  const GpsCounters c = graph.counters().gps;
+  EXPECT_GT(c[GpsRejection::Innovation], 0u);
+  EXPECT_LT(c[GpsRejection::Innovation], 45u);
+  EXPECT_LT(endError(graph.poses(), s.truth), 0.1 * odom_error);
+  EXPECT_LT(endError(graph.poses(), s.truth), 2.5);
+  // Without the reopening the estimate stays off.
+  GlobalGraphParams params = gpsOnly();
+  params.gps_gate.reopen_distance = 1e9;
+  GlobalGraph locked(params);
+  run(locked, s, withOutage(s, 4, 20, 140), &corrections);
+  EXPECT_GT(endError(locked.poses(), s.truth), 2.0 * endError(graph.poses(), s.truth));
 }
 
 TEST(GlobalGraph, KeyframesWaitForTheirFixes) {

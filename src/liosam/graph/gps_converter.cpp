@@ -41,6 +41,7 @@ const char* toString(GpsRejection reason) {
     case GpsRejection::Jump: return "jump between fixes";
     case GpsRejection::EstimateConfident: return "estimate more certain";
     case GpsRejection::Spacing: return "closer than spacing";
+    case GpsRejection::Innovation: return "disagrees with estimate";
     case GpsRejection::Count: break;
   }
   return "?";
@@ -125,12 +126,10 @@ std::optional<LocalFix> GpsConverter::interpolate(double t, GpsRejection* reason
     if (reason) *reason = r;
     return std::nullopt;
   };
-  const auto after = std::lower_bound(fixes_.begin(), fixes_.end(), t,
-                                      [](const LocalFix& f, double time) { return f.t < time; });
-  if (after != fixes_.end() && after->t == t) return *after;
-  if (after == fixes_.end() || after == fixes_.begin()) return fail(GpsRejection::NoNearbyFix);
-  const LocalFix& b = *after;
-  const LocalFix& a = *(after - 1);
+  const auto fixes = around(t);
+  if (!fixes) return fail(GpsRejection::NoNearbyFix);
+  const auto& [a, b] = *fixes;
+  if (a.t == b.t) return a;
   if (b.t - a.t > params_.max_time_gap) {
     return fail(GpsRejection::NoNearbyFix);
   }
@@ -144,6 +143,14 @@ std::optional<LocalFix> GpsConverter::interpolate(double t, GpsRejection* reason
   out.p_enu = (1.0 - alpha) * a.p_enu + alpha * b.p_enu;
   out.covariance = (1.0 - alpha) * a.covariance + alpha * b.covariance;
   return out;
+}
+
+std::optional<std::pair<LocalFix, LocalFix>> GpsConverter::around(double t) const {
+  const auto after = std::lower_bound(fixes_.begin(), fixes_.end(), t,
+                                      [](const LocalFix& f, double time) { return f.t < time; });
+  if (after != fixes_.end() && after->t == t) return std::make_pair(*after, *after);
+  if (after == fixes_.end() || after == fixes_.begin()) return std::nullopt;
+  return std::make_pair(*(after - 1), *after);
 }
 
 std::optional<GpsRejection> gpsFactorGate(const LocalFix& fix, const Mat3& estimate_covariance,

@@ -21,11 +21,13 @@
 //  - gpsFactorGate: a fix is added only when the estimate's horizontal position variance
 //    exceeds min(the fix's, pose_cov_threshold) (EstimateConfident otherwise), and when it is
 //    at least min_spacing from the last added fix (Spacing, LIO-SAM's 5 m).
+//  - Innovation: the fix disagrees with the graph's estimate (gps_gate.hpp, global_graph.cpp).
 #include <array>
 #include <cstddef>
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <GeographicLib/LocalCartesian.hpp>
 
@@ -50,6 +52,7 @@ enum class GpsRejection {
   NoFix, NonFinite, Covariance, OtherKind,   // on arrival
   NoNearbyFix, Jump,                          // interpolation to a keyframe
   EstimateConfident, Spacing,                 // gpsFactorGate
+  Innovation,                                 // gps_gate.hpp (global_graph.cpp)
   Count
 };
 const char* toString(GpsRejection reason);
@@ -78,6 +81,9 @@ class GpsConverter {
   bool add(const GpsFix& fix);
   /// The position at time t, or nullopt with the reason (not counted: see count()).
   std::optional<LocalFix> interpolate(double t, GpsRejection* reason = nullptr) const;
+  /// The two buffered fixes interpolate(t) uses (the same one twice when a fix is at t), or
+  /// nullopt when there are none around t (the gap and jump tests are interpolate()'s).
+  std::optional<std::pair<LocalFix, LocalFix>> around(double t) const;
   /// Time of the newest buffered fix (-inf when none).
   double newestTime() const;
   /// Drops the fixes older than t (no interpolation before t will be asked for).
