@@ -63,16 +63,18 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
 
 void LidarInertialOdometry::addImu(const ImuSample& sample) { imu_.push(sample); }
 
-void LidarInertialOdometry::addScan(const LidarScan& scan) { pending_.push_back(scan); }
+void LidarInertialOdometry::addScan(LidarScan scan) {
+  const double end = scanEndTime(scan, config_.lidar.scan_period);
+  pending_.push_back({std::move(scan), end});
+}
 
 std::vector<ScanResult> LidarInertialOdometry::process(bool flush) {
   std::vector<ScanResult> results;
   while (!pending_.empty()) {
-    const double end = scanEndTime(pending_.front(), config_.lidar.scan_period);
-    if (!flush && (imu_.empty() || imu_.backTime() < end)) break;
-    const LidarScan scan = std::move(pending_.front());
+    if (!flush && (imu_.empty() || imu_.backTime() < pending_.front().end)) break;
+    const PendingScan next = std::move(pending_.front());
     pending_.pop_front();
-    if (auto r = processScan(scan)) results.push_back(std::move(*r));
+    if (auto r = processScan(next.scan, next.end)) results.push_back(std::move(*r));
   }
   return results;
 }
@@ -111,9 +113,9 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& sca
   return result;
 }
 
-std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& scan) {
+std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& scan,
+                                                             double scan_end) {
   const auto start = Clock::now();
-  const double scan_end = scanEndTime(scan, config_.lidar.scan_period);
   if (!initialized()) {
     auto result = initialize(scan, scan_end);
     if (result) {

@@ -68,8 +68,7 @@ class LidarInertialOdometry {
   explicit LidarInertialOdometry(const Config& config);
 
   void addImu(const ImuSample& sample);
-  void addScan(const LidarScan& scan);
-  void addScan(LidarScan&& scan) { pending_.push_back(std::move(scan)); }
+  void addScan(LidarScan scan);
   /// Processes the queued scans that the IMU now covers (all of them when `flush`).
   std::vector<ScanResult> process(bool flush = false);
 
@@ -84,7 +83,13 @@ class LidarInertialOdometry {
   void correctKeyframes(const std::vector<Pose>& T_world_imu);
 
  private:
-  std::optional<ScanResult> processScan(const LidarScan& scan);
+  /// A queued scan and the time of its last point (computed once: process() looks at the
+  /// queue after every IMU sample).
+  struct PendingScan {
+    LidarScan scan;
+    double end = 0.0;
+  };
+  std::optional<ScanResult> processScan(const LidarScan& scan, double scan_end);
   std::optional<ScanResult> initialize(const LidarScan& scan, double scan_end);
   /// Restarts the window at `state` with a wide prior after a failure or a correction.
   void restart(const imu::NavState& state, const std::optional<LidarMeasurement>& lidar);
@@ -99,7 +104,7 @@ class LidarInertialOdometry {
   registration::LocalMap local_map_;
   registration::MatcherParams matcher_;
   KeyframeSelector selector_;
-  std::deque<LidarScan> pending_;
+  std::deque<PendingScan> pending_;
   std::vector<Keyframe> keyframes_;
   std::optional<StampedPose> previous_lidar_pose_;  // for the constant-velocity fallback
   std::optional<StampedPose> last_lidar_pose_;

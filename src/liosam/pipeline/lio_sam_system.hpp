@@ -24,7 +24,7 @@ class LioSamSystem {
   explicit LioSamSystem(const Config& config);
 
   void addImu(const ImuSample& sample) { odometry_.addImu(sample); }
-  void addScan(const LidarScan& scan) { scans_.push_back(scan); }
+  void addScan(LidarScan scan) { scans_.push_back(std::move(scan)); }
   /// A GNSS fix (NavSatFix or local odometry); ignored when GPS is disabled.
   void addGps(const GpsFix& fix) { graph_.addGps(fix); }
   /// Results of the scans the IMU now covers, in stream order (all pending when `flush`).

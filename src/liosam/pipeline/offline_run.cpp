@@ -69,7 +69,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     if (auto* imu = std::get_if<ImuSample>(&message->data)) {
       lio.addImu(*imu);
     } else if (auto* scan = std::get_if<LidarScan>(&message->data)) {
-      lio.addScan(*scan);
+      lio.addScan(std::move(*scan));
     } else if (auto* fix = std::get_if<GpsFix>(&message->data)) {
       lio.addGps(*fix);
     }
