@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "liosam/io/bag_reader.hpp"
+#include "liosam/io/prefetching_reader.hpp"
 #include "liosam/output/progress_bar.hpp"
 #include "liosam/output/resource_usage.hpp"
 #include "liosam/pipeline/lio_sam_system.hpp"
@@ -39,14 +40,14 @@ std::string progressText(const RunStatistics& stats, const LioSamSystem& lio) {
 
 nlohmann::json runBag(const Config& config, const RunOptions& options,
                       const std::atomic<bool>* interrupt) {
-  io::BagReader reader(options.bag);
-  reader.selectTopics(inputTopics(config, reader));
+  io::BagReader bag(options.bag);
+  bag.selectTopics(inputTopics(config, bag));
   RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
   LioSamSystem lio(config);
   RunStatistics stats;
 
-  const double bag_start = reader.startTime();
-  double bag_span = reader.endTime() - bag_start;
+  const double bag_start = bag.startTime();
+  double bag_span = bag.endTime() - bag_start;
   if (options.max_duration > 0.0) bag_span = std::min(bag_span, options.max_duration);
   ProgressBar progress("liosam run", bag_span, options.quiet);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -59,6 +60,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   };
   bool interrupted = false;
   double stream_time = 0.0;
+  io::PrefetchingReader reader(bag);
   while (auto message = reader.next()) {
     if (interrupt != nullptr && interrupt->load()) {
       interrupted = true;
@@ -76,6 +78,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     consume(lio.process());
     progress.update(stream_time, progressText(stats, lio));
   }
+  reader.stop();
   if (!interrupted) consume(lio.process(/*flush=*/true));
   progress.finish(progressText(stats, lio));
   outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
@@ -93,7 +96,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   summary["peak_rss_mib"] = peakRssMiB();
   summary["cpu_seconds"] = cpuSeconds();
   summary["odometry"] = countersToJson(lio.counters());
-  summary["input"] = readStatsToJson(reader.stats());
+  summary["input"] = readStatsToJson(bag.stats());
   summary["imu"] = imuStatsToJson(lio.imu());
   summary["graph"] = graphCountersToJson(lio.graphCounters());
   outputs.writeSummary(summary);
