@@ -66,6 +66,10 @@ SolveReport SlidingWindow::solve() {
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = params_.max_iterations;
   options.num_threads = 1;
+  // The IMU prediction starts the solve next to the optimum: begin with (almost) undamped
+  // Gauss-Newton steps. Ceres' default radius (1e4) damped them so much that 9 of 10 solves
+  // stopped at the iteration limit (sliding_window_benchmark: 9.3 -> 2.3 iterations).
+  options.initial_trust_region_radius = 1e8;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
