@@ -9,7 +9,7 @@ liosam_module(frontend
     ring_time_inference.cpp
     smoothness.cpp
     voxel_downsample.cpp
-  DEPS liosam_core nanoflann::nanoflann)
+  DEPS liosam_core nanoflann::nanoflann TBB::tbb)
 
 liosam_test(frontend_test
   SOURCES

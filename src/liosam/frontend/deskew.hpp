@@ -11,6 +11,9 @@
 #include <optional>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "liosam/core/types.hpp"
 
 namespace liosam::frontend {
@@ -63,11 +66,16 @@ Eigen::Vector3d toScanEnd(const ScanMotion& motion, double t, const Eigen::Vecto
 template <typename PointT>
 std::vector<Eigen::Vector3f> deskewToScanEnd(const ScanMotion& motion,
                                              const std::vector<PointT>& points) {
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(points.size());
-  for (const auto& p : points) {
-    out.push_back(toScanEnd(motion, p.time, p.xyz.template cast<double>()).template cast<float>());
-  }
+  std::vector<Eigen::Vector3f> out(points.size());
+  // Points in parallel (each writes its own slot: the same result as in sequence).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 1024),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                        const auto& p = points[i];
+                        out[i] = toScanEnd(motion, p.time, p.xyz.template cast<double>())
+                                     .template cast<float>();
+                      }
+                    });
   return out;
 }
 

@@ -4,7 +4,19 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <tbb/parallel_for.h>
+
 namespace liosam::frontend {
+namespace {
+
+/// Runs f(ring) for every row of the scan, rows in parallel: each call writes only its own
+/// ring's entries, so the result is the same as in sequence.
+template <typename F>
+void forEachRing(const ProjectedScan& scan, const F& f) {
+  tbb::parallel_for(0, scan.rows, [&](int r) { f(Ring{scan.row_begin[r], scan.row_begin[r + 1]}); });
+}
+
+}  // namespace
 
 int surfaceRun(const ProjectedScan& scan, const Ring& ring, int i, const SmoothnessParams& params,
                int direction) {
@@ -27,9 +39,8 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
   const int w = params.half_window;
   const auto& pts = scan.points;
   std::vector<float> curvature(pts.size(), -1.f);
-  for (int r = 0; r < scan.rows; ++r) {
-    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
-    if (ring.size() < 2 * w + 1) continue;
+  forEachRing(scan, [&](const Ring& ring) {
+    if (ring.size() < 2 * w + 1) return;
     for (int i = ring.begin; i < ring.end; ++i) {
       // The window stops at a column gap; both sides then use as many points as the
       // shorter one has, and the sum is scaled to a full window.
@@ -55,7 +66,7 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
       sum *= static_cast<double>(w) / m;
       curvature[i] = static_cast<float>(sum * sum);
     }
-  }
+  });
   return curvature;
 }
 
@@ -64,11 +75,10 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
   const int w = params.half_window;
   const auto& pts = scan.points;
   std::vector<std::uint8_t> bad(pts.size(), 0);
-  for (int r = 0; r < scan.rows; ++r) {
-    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
+  forEachRing(scan, [&](const Ring& ring) {
     if (ring.size() < 2 * w + 1) {
       std::fill(bad.begin() + ring.begin, bad.begin() + ring.end, 1);
-      continue;
+      return;
     }
     for (int i = ring.begin; i < ring.end; ++i) {
       const int next = ring.step(i, 1);
@@ -122,7 +132,7 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
         bad[i] = 1;
       }
     }
-  }
+  });
   return bad;
 }
 
@@ -137,9 +147,8 @@ std::vector<std::uint8_t> grazingPoints(const ProjectedScan& scan,
     return std::abs(v.dot(p.xyz.cast<double>())) > cos_limit * v.norm() * p.range;
   };
   constexpr int kMaxRingGap = 2;  // columns
-  for (int r = 0; r < scan.rows; ++r) {  // along the ring: only the nearer neighbour counts
-    const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
-    if (ring.size() < 2) continue;
+  forEachRing(scan, [&](const Ring& ring) {  // along the ring: only the nearer neighbour counts
+    if (ring.size() < 2) return;
     for (int i = ring.begin; i < ring.end; ++i) {
       const int next = ring.step(i, 1);
       if (columnGap(pts[i].column, pts[next].column, scan.columns) > kMaxRingGap) continue;
@@ -147,7 +156,7 @@ std::vector<std::uint8_t> grazingPoints(const ProjectedScan& scan,
       const int far = near == i ? next : i;
       if (alongBeam(pts[far], pts[near])) grazing[far] = 1;
     }
-  }
+  });
   // Across rings: grazing when a nearer neighbour above / below in the same column lies
   // along the beam, or the only one there is does (bottom ring on the ground).
   enum : std::uint8_t { kOne = 1, kTwo = 2, kNearAlong = 4, kFarAlong = 8 };
