@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 namespace liosam::frontend {
 
 int azimuthColumn(float x, float y, int horizon_scan) {
@@ -27,31 +30,51 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
     return std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
   };
 
+  // The cell of each point (or why it has none) in parallel, the part that costs (atan2);
+  // then the counts and the nearest point per cell in sequence, as before.
+  enum : int { kInvalid = -1, kOutOfRange = -2, kSkippedRing = -3 };
+  std::vector<int> point_cell(points.size());
+  std::vector<double> point_range(points.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 2048),
+                    [&](const tbb::blocked_range<std::size_t>& block) {
+    for (std::size_t i = block.begin(); i < block.end(); ++i) {
+      const LidarPoint& p = points[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+          !usableTime(p.time, lidar.scan_period) || p.ring < 0 || p.ring >= lidar.n_scan) {
+        point_cell[i] = kInvalid;
+        continue;
+      }
+      point_range[i] = rangeOf(p);
+      if (point_range[i] < lidar.min_range || point_range[i] > lidar.max_range) {
+        point_cell[i] = kOutOfRange;
+      } else if (p.ring % k != 0) {
+        point_cell[i] = kSkippedRing;
+      } else {
+        point_cell[i] = (p.ring / k) * scan.columns + azimuthColumn(p.x, p.y, scan.columns);
+      }
+    }
+  });
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const LidarPoint& p = points[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-        !usableTime(p.time, lidar.scan_period) || p.ring < 0 || p.ring >= lidar.n_scan) {
+    const int cell = point_cell[i];
+    if (cell == kInvalid) {
       ++counts->invalid;
-      if (p.ring >= lidar.n_scan) {
+      if (points[i].ring >= lidar.n_scan) {
         ++counts->ring_beyond_n_scan;
-        counts->highest_ring = std::max(counts->highest_ring, p.ring);
+        counts->highest_ring = std::max(counts->highest_ring, points[i].ring);
       }
       continue;
     }
-    const double range = rangeOf(p);
-    if (range < lidar.min_range || range > lidar.max_range) {
+    if (cell == kOutOfRange) {
       ++counts->out_of_range;
       continue;
     }
-    if (p.ring % k != 0) {
+    if (cell == kSkippedRing) {
       ++counts->skipped_ring;
       continue;
     }
-    const std::size_t cell = static_cast<std::size_t>(p.ring / k) * scan.columns +
-                             azimuthColumn(p.x, p.y, scan.columns);
     if (cell_point[cell] >= 0) {
       ++counts->cell_conflicts;
-      if (!(range < rangeOf(points[cell_point[cell]]))) continue;
+      if (!(point_range[i] < point_range[cell_point[cell]])) continue;
     }
     cell_point[cell] = static_cast<int>(i);
   }
@@ -67,7 +90,7 @@ ProjectedScan projectToRangeImage(const std::vector<LidarPoint>& points, const L
       if (i < 0) continue;
       const LidarPoint& p = points[i];
       scan.points.push_back(
-          {Eigen::Vector3f(p.x, p.y, p.z), static_cast<float>(rangeOf(p)), p.time, c});
+          {Eigen::Vector3f(p.x, p.y, p.z), static_cast<float>(point_range[i]), p.time, c});
     }
   }
   scan.row_begin.push_back(static_cast<int>(scan.points.size()));
