@@ -16,6 +16,31 @@ void forEachRing(const ProjectedScan& scan, const F& f) {
   tbb::parallel_for(0, scan.rows, [&](int r) { f(Ring{scan.row_begin[r], scan.row_begin[r + 1]}); });
 }
 
+
+/// For each point of the ring (index from ring.begin), how many points follow it in
+/// `direction` (+1 or -1) along the loop without a column gap of occlusion_max_column_gap or
+/// more between consecutive ones, at most `cap` (< ring size).
+std::vector<std::uint8_t> linkedAlong(const ProjectedScan& scan, const Ring& ring,
+                                      const SmoothnessParams& params, int cap, int direction) {
+  const int n = ring.size();
+  const auto& pts = scan.points;
+  std::vector<std::uint8_t> run(n, 0);
+  // Twice around the loop against the direction, so that runs crossing the ring's start
+  // are complete (cap < n).
+  for (int pass = 2 * n - 1; pass >= 0; --pass) {
+    const int k = direction > 0 ? pass % n : n - 1 - pass % n;
+    const int i = ring.begin + k;
+    const int next = ring.step(i, direction);
+    const int gap = direction > 0 ? columnGap(pts[i].column, pts[next].column, scan.columns)
+                                  : columnGap(pts[next].column, pts[i].column, scan.columns);
+    const int neighbour = next - ring.begin;
+    run[k] = gap >= params.occlusion_max_column_gap
+                 ? 0
+                 : static_cast<std::uint8_t>(std::min(cap, 1 + run[neighbour]));
+  }
+  return run;
+}
+
 }  // namespace
 
 int surfaceRun(const ProjectedScan& scan, const Ring& ring, int i, const SmoothnessParams& params,
@@ -41,23 +66,12 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
   std::vector<float> curvature(pts.size(), -1.f);
   forEachRing(scan, [&](const Ring& ring) {
     if (ring.size() < 2 * w + 1) return;
+    const std::vector<std::uint8_t> ahead = linkedAlong(scan, ring, params, w, 1);
+    const std::vector<std::uint8_t> behind = linkedAlong(scan, ring, params, w, -1);
     for (int i = ring.begin; i < ring.end; ++i) {
       // The window stops at a column gap; both sides then use as many points as the
       // shorter one has, and the sum is scaled to a full window.
-      int reach[2] = {0, 0};
-      for (int side = 0; side < 2; ++side) {
-        const int direction = side == 0 ? -1 : 1;
-        int last = i;
-        while (reach[side] < w) {
-          const int k = ring.step(last, direction);
-          const int gap = direction > 0 ? columnGap(pts[last].column, pts[k].column, scan.columns)
-                                        : columnGap(pts[k].column, pts[last].column, scan.columns);
-          if (gap >= params.occlusion_max_column_gap) break;
-          last = k;
-          ++reach[side];
-        }
-      }
-      const int m = std::min(reach[0], reach[1]);
+      const int m = std::min(behind[i - ring.begin], ahead[i - ring.begin]);
       if (m == 0) continue;
       double sum = -2.0 * m * pts[i].range;
       for (int j = 1; j <= m; ++j) {
@@ -112,7 +126,16 @@ std::vector<std::uint8_t> unreliablePoints(const ProjectedScan& scan,
       const float d = pts[ring.step(i, 1)].range - pts[i].range;
       jump[i - ring.begin] = d > params.occlusion_depth ? 1 : d < -params.occlusion_depth ? -1 : 0;
     }
+    // Jumps in the window [i - w, i + w) from a running count: fewer than
+    // max_window_reversals + 1 cannot reverse max_window_reversals times.
+    int jumps_in_window = 0;
+    for (int k = -w; k < w; ++k) jumps_in_window += jump[ring.step(ring.begin, k) - ring.begin] != 0;
     for (int i = ring.begin; i < ring.end; ++i) {
+      if (i > ring.begin) {
+        jumps_in_window += (jump[ring.step(i, w - 1) - ring.begin] != 0) -
+                           (jump[ring.step(i, -w - 1) - ring.begin] != 0);
+      }
+      if (jumps_in_window <= params.max_window_reversals) continue;
       int reversals = 0, last = 0;
       for (int k = -w; k < w; ++k) {
         const int j = jump[ring.step(i, k) - ring.begin];
