@@ -34,9 +34,10 @@ TEST(ImuFaults, OneSecondGapIsCountedAndBridged) {
   expectFinishedAndFinite(r);
   EXPECT_EQ(r.summary["imu"]["gaps"], 1);
   EXPECT_NEAR(r.summary["imu"]["longest_gap_s"].get<double>(), 1.005, 0.006);
-  GTEST_SKIP() << "odometry: a 1 s IMU gap is bridged by interpolated IMU (ATE 1.76 m, "
-                  "end-to-end 5.9 m measured); needs a lidar-only/constant-velocity prediction "
-                  "and a widened prior across IMU gaps";
+  // The scans inside the gap are predicted at constant velocity: measured ATE 0.019 m,
+  // end-to-end 0.067 m (interpolated IMU had given ATE 1.76 m, end-to-end 5.9 m).
+  EXPECT_GE(r.summary["odometry"]["imu_gap_scans"].get<int>(), 9);
+  EXPECT_LE(r.summary["odometry"]["imu_gap_scans"].get<int>(), 12);
   EXPECT_LT(r.error.ate_translation.rmse, 0.15);
   EXPECT_LT(r.error.end_to_end, 0.6);
 }

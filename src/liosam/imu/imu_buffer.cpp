@@ -175,14 +175,14 @@ std::vector<ImuSample> ImuBuffer::between(double t0, double t1) const {
   return out;
 }
 
-std::size_t ImuBuffer::gapsBetween(double t0, double t1) const {
-  std::size_t gaps = 0;
+double ImuBuffer::longestSpacing(double t0, double t1) const {
+  double longest = 0.0;
   auto it = firstAfter(samples_, t0);
   if (it != samples_.begin()) --it;
   for (; it != samples_.end() && it + 1 != samples_.end() && it->t < t1; ++it) {
-    if ((it + 1)->t - it->t > gap_threshold_) ++gaps;
+    longest = std::max(longest, (it + 1)->t - it->t);
   }
-  return gaps;
+  return longest;
 }
 
 }  // namespace liosam::imu

@@ -70,8 +70,9 @@ class ImuBuffer {
   /// throws std::out_of_range naming t when empty.
   ImuSample sampleAt(double t) const;
 
-  /// Gaps (spacing > gap_factor / rate) inside [t0, t1].
-  std::size_t gapsBetween(double t0, double t1) const;
+  /// The largest spacing of consecutive samples over [t0, t1] (including the spacings
+  /// that straddle t0 and t1); 0 when fewer than two samples are involved.
+  double longestSpacing(double t0, double t1) const;
 
   const ImuBufferStats& stats() const { return stats_; }
   double gapThreshold() const { return gap_threshold_; }

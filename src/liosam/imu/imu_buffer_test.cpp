@@ -44,8 +44,10 @@ TEST(ImuBuffer, CountsGapsAgainstTheNominalRate) {
   buffer.push(at(0.070, 0.0));
   EXPECT_EQ(buffer.stats().gaps, 1u);
   EXPECT_NEAR(buffer.stats().longest_gap, 0.02, 1e-12);
-  EXPECT_EQ(buffer.gapsBetween(0.0, 0.03), 0u);
-  EXPECT_EQ(buffer.gapsBetween(0.05, 0.07), 1u);
+  EXPECT_NEAR(buffer.longestSpacing(0.0, 0.03), 0.005, 1e-12);
+  EXPECT_NEAR(buffer.longestSpacing(0.05, 0.07), 0.02, 1e-12);
+  EXPECT_NEAR(buffer.longestSpacing(0.047, 0.048), 0.02, 1e-12);  // inside the gap
+  EXPECT_EQ(buffer.longestSpacing(0.08, 0.09), 0.0);  // after the last sample
 }
 
 TEST(ImuBuffer, AWrongConfiguredRateIsReplacedByTheMeasuredOne) {

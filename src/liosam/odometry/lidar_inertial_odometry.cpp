@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include "liosam/imu/imu_noise.hpp"
 #include "liosam/imu/initialization.hpp"
 #include "liosam/imu/propagation.hpp"
+#include "liosam/odometry/imu_gap_bridge.hpp"
 #include "liosam/registration/voxel_downsample.hpp"
 
 namespace liosam::odometry {
@@ -132,7 +134,12 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   // 1. IMU prediction over the scan and de-skew into the scan-end frame.
   auto t0 = Clock::now();
   const double deskew_from = std::max(scan.stamp, prev.t);
-  const Trajectory poses = imu::posesBetween(prev, imu_, deskew_from, std::max(scan_end, deskew_from), gravity_);
+  const double imu_gap = imu_.longestSpacing(prev.t, std::max(scan_end, prev.t));
+  const bool across_gap = imu_gap > kMaxInterpolatedImuGap;
+  const bool previous_across_gap = std::exchange(last_scan_across_gap_, across_gap);
+  const Trajectory poses =
+      across_gap ? Trajectory{}
+                 : imu::posesBetween(prev, imu_, deskew_from, std::max(scan_end, deskew_from), gravity_);
   std::optional<frontend::ConstantVelocity> fallback;
   if (previous_lidar_pose_ && last_lidar_pose_)
     fallback = frontend::constantVelocityFromPoses(*previous_lidar_pose_, *last_lidar_pose_);
@@ -142,9 +149,14 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   result.timings.frontend_ms = msSince(t0);
 
   const double t_end = std::max(fe.scan_end_time, prev.t + 1e-3);
-  auto preintegration = std::make_shared<imu::Preintegration>(
-      imu_.samplesCovering(prev.t, t_end), prev.t, t_end, prev.bias, noise_);
-  const imu::NavState predicted = preintegration->predict(prev, gravity_);
+  std::shared_ptr<imu::Preintegration> preintegration;
+  if (!across_gap) {
+    preintegration = std::make_shared<imu::Preintegration>(imu_.samplesCovering(prev.t, t_end),
+                                                           prev.t, t_end, prev.bias, noise_);
+  }
+  const imu::NavState predicted = across_gap
+                                      ? constantVelocityPrediction(prev, fallback, t_end)
+                                      : preintegration->predict(prev, gravity_);
 
   // 2. Scan-to-map registration from the IMU prediction.
   t0 = Clock::now();
@@ -183,8 +195,25 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
                  scan.stamp, matched, fe.features.edges.size(), fe.features.planes.size());
   }
 
-  // 3. The tightly-coupled window.
+  // 3. The tightly-coupled window; across an IMU gap it restarts at the registered pose.
   t0 = Clock::now();
+  if (across_gap) {
+    ++counters_.imu_gap_scans;
+    const bool first_of_gap = !previous_across_gap;
+    spdlog::log(first_of_gap ? spdlog::level::warn : spdlog::level::debug,
+                "t={:.3f}: {:.2f} s without IMU samples; scans predicted at constant velocity "
+                "until it is back{}",
+                scan.stamp, imu_gap, lidar ? ", estimator restarted at each registered pose" : "");
+    const imu::NavState bridged =
+        lidar ? stateAtPose(prev, reg.T_world_lidar * T_il.inverse(), t_end) : predicted;
+    window_.reset(bridged, restartCovariance(), lidar);
+    result.state = bridged;
+    result.T_world_imu_at_stamp = constantVelocityPrediction(bridged, fallback, scan.stamp).pose();
+    result.timings.window_ms = msSince(t0);
+    finishScan(result, fe.features, lidar);
+    result.timings.total_ms = msSince(start);
+    return result;
+  }
   window_.add(predicted, preintegration, lidar);
   const SolveReport solve = window_.solve();
   imu::NavState state = window_.newest();
@@ -211,20 +240,26 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   const Pose T_stamp_pred = poses.empty() ? predicted.pose() : poses.front().pose;
   result.T_world_imu_at_stamp = state.pose() * (predicted.pose().inverse() * T_stamp_pred);
 
+  finishScan(result, fe.features, lidar);
+  result.timings.total_ms = msSince(start);
+  return result;
+}
+
+void LidarInertialOdometry::finishScan(ScanResult& result, const frontend::Features& features,
+                                       const std::optional<LidarMeasurement>& lidar) {
   // 4. Keyframe and local map.
-  t0 = Clock::now();
-  const Pose T_wl = state.pose() * T_il;
+  const auto t0 = Clock::now();
+  const imu::NavState& state = result.state;
+  const Pose T_wl = state.pose() * config_.extrinsic.T_imu_lidar;
   previous_lidar_pose_ = last_lidar_pose_;
   last_lidar_pose_ = StampedPose{state.t, state.pose()};
   if (lidar && selector_.isKeyframe(T_wl)) {
     selector_.accept(T_wl);
-    addKeyframe(result, fe.features, lidar->information);
+    addKeyframe(result, features, lidar->information);
   }
   result.timings.map_ms = msSince(t0);
   imu_.pruneBefore(state.t - kImuHistory);
   ++counters_.scans;
-  result.timings.total_ms = msSince(start);
-  return result;
 }
 
 void LidarInertialOdometry::restart(const imu::NavState& state,

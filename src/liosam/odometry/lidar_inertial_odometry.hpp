@@ -61,6 +61,7 @@ struct OdometryCounters {
   std::size_t scans = 0, keyframes = 0, degenerate = 0, imu_only = 0, reinitializations = 0;
   std::size_t waiting_for_imu = 0;  // scans dropped before the IMU could initialize
   std::size_t constant_velocity_deskew = 0;
+  std::size_t imu_gap_scans = 0;  // predicted at constant velocity across a long IMU gap
 };
 
 class LidarInertialOdometry {
@@ -93,6 +94,9 @@ class LidarInertialOdometry {
   std::optional<ScanResult> initialize(const LidarScan& scan, double scan_end);
   /// Restarts the window at `state` with a wide prior after a failure or a correction.
   void restart(const imu::NavState& state, const std::optional<LidarMeasurement>& lidar);
+  /// Keyframe decision, local map, IMU pruning and counting, once result.state is final.
+  void finishScan(ScanResult& result, const frontend::Features& features,
+                  const std::optional<LidarMeasurement>& lidar);
   void addKeyframe(ScanResult& result, const frontend::Features& features,
                    const Matrix6d& information);
 
@@ -109,6 +113,7 @@ class LidarInertialOdometry {
   std::optional<StampedPose> previous_lidar_pose_;  // for the constant-velocity fallback
   std::optional<StampedPose> last_lidar_pose_;
   OdometryCounters counters_;
+  bool last_scan_across_gap_ = false;  // warn once per IMU gap
 };
 
 }  // namespace liosam::odometry

@@ -47,7 +47,8 @@ nlohmann::json countersToJson(const odometry::OdometryCounters& c) {
           {"imu_only", c.imu_only},
           {"reinitializations", c.reinitializations},
           {"waiting_for_imu", c.waiting_for_imu},
-          {"constant_velocity_deskew", c.constant_velocity_deskew}};
+          {"constant_velocity_deskew", c.constant_velocity_deskew},
+          {"imu_gap_scans", c.imu_gap_scans}};
 }
 
 nlohmann::json readStatsToJson(const io::ReadStats& s) {
