@@ -23,7 +23,7 @@ namespace liosam::registration {
 
 class NeighborCache {
  public:
-  static constexpr int kCached = 6;
+  static constexpr int kCached = 8;
   static constexpr int kMaxNeighbors = 8;
   using Points = std::array<Eigen::Vector3d, kMaxNeighbors>;
 
