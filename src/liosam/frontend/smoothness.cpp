@@ -16,7 +16,6 @@ void forEachRing(const ProjectedScan& scan, const F& f) {
   tbb::parallel_for(0, scan.rows, [&](int r) { f(Ring{scan.row_begin[r], scan.row_begin[r + 1]}); });
 }
 
-
 /// For each point of the ring (index from ring.begin), how many points follow it in
 /// `direction` (+1 or -1) along the loop without a column gap of occlusion_max_column_gap or
 /// more between consecutive ones, at most `cap` (< ring size).
@@ -24,19 +23,28 @@ std::vector<std::uint8_t> linkedAlong(const ProjectedScan& scan, const Ring& rin
                                       const SmoothnessParams& params, int cap, int direction) {
   const int n = ring.size();
   const auto& pts = scan.points;
-  std::vector<std::uint8_t> run(n, 0);
+  // linked[k]: point k and the one after it along the loop are neighbours.
+  std::vector<std::uint8_t> linked(n);
+  for (int k = 0; k < n; ++k) {
+    const int next = k + 1 < n ? k + 1 : 0;
+    linked[k] = columnGap(pts[ring.begin + k].column, pts[ring.begin + next].column,
+                          scan.columns) < params.occlusion_max_column_gap;
+  }
   // Twice around the loop against the direction, so that runs crossing the ring's start
   // are complete (cap < n).
-  for (int pass = 2 * n - 1; pass >= 0; --pass) {
-    const int k = direction > 0 ? pass % n : n - 1 - pass % n;
-    const int i = ring.begin + k;
-    const int next = ring.step(i, direction);
-    const int gap = direction > 0 ? columnGap(pts[i].column, pts[next].column, scan.columns)
-                                  : columnGap(pts[next].column, pts[i].column, scan.columns);
-    const int neighbour = next - ring.begin;
-    run[k] = gap >= params.occlusion_max_column_gap
-                 ? 0
-                 : static_cast<std::uint8_t>(std::min(cap, 1 + run[neighbour]));
+  std::vector<std::uint8_t> run(n, 0);
+  const auto extend = [&](int k, int neighbour, bool link) {
+    run[k] = link ? static_cast<std::uint8_t>(std::min(cap, 1 + run[neighbour])) : 0;
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    if (direction > 0) {
+      for (int k = n - 1; k >= 0; --k) extend(k, k + 1 < n ? k + 1 : 0, linked[k]);
+    } else {
+      for (int k = 0; k < n; ++k) {
+        const int previous = k > 0 ? k - 1 : n - 1;
+        extend(k, previous, linked[previous]);
+      }
+    }
   }
   return run;
 }
