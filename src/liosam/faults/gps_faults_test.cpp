@@ -82,6 +82,7 @@ GraphOutcome runGraph(const std::string& fault_text, bool gate) {
   params.loop_enable = false;
   params.gps_gate.enable = gate;
   params.gps.min_spacing = 0.5;
+  params.gps.correlation_time = 0.0;  // exact fixes: no shared error to discount
   graph::GlobalGraph g(params);
   Fault fault = makeFault(fault_text, kStart);
   odometry::Matrix6d information = odometry::Matrix6d::Zero();

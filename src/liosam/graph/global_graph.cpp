@@ -93,8 +93,17 @@ void GlobalGraph::addGpsFactor(int node, const LocalFix& fix) {
   covariance_.gpsUpdate(node, down_weight * R * fix.covariance * R.transpose(), rows);
   gps_.countAdded();
   last_gps_enu_ = fix.p_enu;
+  last_gps_time_ = fix.t;
   if (!last_gps_node_ || node > *last_gps_node_) last_gps_node_ = node;
   alignment_information_.add(fix.p_enu, fix.covariance);
+}
+
+LocalFix GlobalGraph::correlated(const LocalFix& fix) const {
+  LocalFix out = fix;
+  if (last_gps_time_) {
+    out.covariance *= correlationInflation(fix.t - *last_gps_time_, params_.gps.correlation_time);
+  }
+  return out;
 }
 
 Vec3 GlobalGraph::positionAt(double t, double* extrapolated) const {
@@ -156,7 +165,7 @@ bool GlobalGraph::tryAlignment() {
   graph_.initializeGpsAlignment(alignment);
   spdlog::info("GPS: ENU frame aligned to the map from {} fixes (yaw {:.2f} deg)",
                gps_pending_.size(), alignment.yaw * 180.0 / M_PI);
-  for (const auto& [node, fix] : gps_pending_) addGpsFactor(node, fix);
+  for (const auto& [node, fix] : gps_pending_) addGpsFactor(node, correlated(fix));
   gps_pending_.clear();
   return true;
 }
@@ -188,7 +197,8 @@ bool GlobalGraph::processGps(double stream_time) {
     }
     const Mat3 R = yawRotation(graph_.gpsAlignment().yaw);
     const Mat3 estimate_enu = R.transpose() * covariance_.positionCovariance(node) * R;
-    if (const auto rejection = gpsFactorGate(*fix, estimate_enu, last_gps_enu_, params_.gps)) {
+    const LocalFix weighted = correlated(*fix);
+    if (const auto rejection = gpsFactorGate(weighted, estimate_enu, last_gps_enu_, params_.gps)) {
       gps_.count(*rejection);
       continue;
     }
@@ -209,7 +219,7 @@ bool GlobalGraph::processGps(double stream_time) {
                      innovation->head(rows).norm());
       }
     }
-    addGpsFactor(node, *fix);
+    addGpsFactor(node, weighted);
     added = true;
   }
   // Keyframes to come are no older than the first untried one (or the newest).

@@ -94,6 +94,9 @@ class GlobalGraph {
   bool processGps(double stream_time);
   bool tryAlignment();
   void addGpsFactor(int node, const LocalFix& fix);
+  /// The fix with its covariance inflated for the error it shares with the previous GPS
+  /// factor (correlationInflation, gps_converter.hpp).
+  LocalFix correlated(const LocalFix& fix) const;
   /// gps_gate.hpp: nullopt when both fixes around the keyframe's time agree with the
   /// estimate, else the innovation (ENU) of `fix`, the one interpolated from them.
   std::optional<Vec3> gateRejection(int node, const LocalFix& fix) const;
@@ -114,7 +117,8 @@ class GlobalGraph {
   std::size_t gps_next_ = 0;   // first keyframe not yet tried for GPS
   std::vector<std::pair<int, LocalFix>> gps_pending_;  // before the alignment
   std::optional<Vec3> last_gps_enu_;
-  std::optional<int> last_gps_node_;  // keyframe of the newest GPS factor
+  std::optional<int> last_gps_node_;
+  std::optional<double> last_gps_time_;  // of the newest GPS factor's fix  // keyframe of the newest GPS factor
   GpsAlignmentInformation alignment_information_;
   RejectionStreak gate_streak_;
   std::vector<Pose> poses_;           // current estimate

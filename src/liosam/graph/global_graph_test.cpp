@@ -60,6 +60,7 @@ struct Stream {
 GlobalGraphParams gpsOnly() {
   GlobalGraphParams p;
   p.loop_enable = false;
+  p.gps.correlation_time = 0.0;  // Stream::fixes() has independent errors
   return p;
 }
 

@@ -153,6 +153,13 @@ std::optional<std::pair<LocalFix, LocalFix>> GpsConverter::around(double t) cons
   return std::make_pair(*(after - 1), *after);
 }
 
+double correlationInflation(double dt, double correlation_time) {
+  if (!(correlation_time > 0.0)) return 1.0;
+  // Floored: two factors at one instant would otherwise make the second infinitely uncertain.
+  const double rho = std::exp(-std::max(std::abs(dt), 1e-3 * correlation_time) / correlation_time);
+  return (1.0 + rho) / (1.0 - rho);
+}
+
 std::optional<GpsRejection> gpsFactorGate(const LocalFix& fix, const Mat3& estimate_covariance,
                                           const std::optional<Vec3>& last_added_enu,
                                           const GpsConverterParams& params) {

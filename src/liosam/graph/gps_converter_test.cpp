@@ -128,5 +128,18 @@ TEST(GpsFactorGate, AddsOnlyWhenTheEstimateIsLessCertainAndFarEnough) {
   EXPECT_EQ(gpsFactorGate(fix, Mat3::Identity() * 0.5, std::nullopt, p), std::nullopt);
 }
 
+TEST(GpsCorrelation, InflationDiscountsFixesThatShareTheirError) {
+  EXPECT_EQ(correlationInflation(5.0, 0.0), 1.0);  // independent fixes
+  const double rho = std::exp(-1.0);
+  EXPECT_NEAR(correlationInflation(30.0, 30.0), (1 + rho) / (1 - rho), 1e-12);  // 2.16
+  EXPECT_NEAR(correlationInflation(-30.0, 30.0), correlationInflation(30.0, 30.0), 1e-12);
+  EXPECT_NEAR(correlationInflation(600.0, 30.0), 1.0, 1e-8);  // far apart: independent
+  // n factors dt apart within one correlation time weigh about as much as one fix:
+  // 30 factors 1 s apart, each inflated by ~60.
+  EXPECT_NEAR(correlationInflation(1.0, 30.0) / 30.0, 2.0, 0.01);
+  EXPECT_TRUE(std::isfinite(correlationInflation(0.0, 30.0)));  // same instant: floored
+  EXPECT_GT(correlationInflation(0.0, 30.0), 1000.0);
+}
+
 }  // namespace
 }  // namespace liosam::graph
