@@ -10,3 +10,9 @@ liosam_test(pipeline_test
   SOURCES offline_run_test.cpp
   DEPS liosam_pipeline liosam_sim liosam_eval
   TIMEOUT 600)
+
+# LIO-GPS against LIO-odom on a 30 s simulated drive.
+liosam_test(gps_run_test
+  SOURCES gps_run_test.cpp
+  DEPS liosam_pipeline liosam_sim liosam_eval
+  TIMEOUT 300)
