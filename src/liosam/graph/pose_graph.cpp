@@ -47,17 +47,20 @@ int PoseGraph::addNode(const Pose& T_world_imu) {
 }
 
 void PoseGraph::addOdometry(int from, int to, const Pose& T_from_to, const Matrix6d& information) {
-  problem_->AddResidualBlock(new BetweenFactor(T_from_to, information), nullptr, block(from),
-                             block(to));
+  double* const a = block(from);  // before the factor: an unknown node throws, nothing leaks
+  double* const b = block(to);
+  problem_->AddResidualBlock(new BetweenFactor(T_from_to, information), nullptr, a, b);
   edges_.push_back({EdgeKind::Odometry, from, to, T_from_to, information});
 }
 
 void PoseGraph::addLoop(int from, int to, const Pose& T_from_to, const Matrix6d& information) {
+  double* const a = block(from);
+  double* const b = block(to);
   auto* factor = new BetweenFactor(T_from_to, information);  // validates the information
   const Mat3 position_cov = information.inverse().topLeftCorner<3, 3>();
   const double rms_sigma = std::sqrt(std::max(position_cov.trace() / 3.0, 1e-12));
   losses_.push_back(std::make_unique<ceres::CauchyLoss>(params_.loop_cauchy_metres / rms_sigma));
-  problem_->AddResidualBlock(factor, losses_.back().get(), block(from), block(to));
+  problem_->AddResidualBlock(factor, losses_.back().get(), a, b);
   edges_.push_back({EdgeKind::Loop, from, to, T_from_to, information});
 }
 
@@ -76,8 +79,9 @@ void PoseGraph::initializeGpsAlignment(const GpsAlignment& alignment) {
 
 void PoseGraph::addGps(int node, const Vec3& p_enu, const Mat3& covariance) {
   if (!gps_aligned_) throw std::logic_error("PoseGraph: GPS factor before the alignment");
+  double* const pose = block(node);
   auto* factor = new GpsFactor(p_enu, covariance, params_.use_gps_elevation);
-  problem_->AddResidualBlock(factor, gps_loss_.get(), block(node), alignment_.data());
+  problem_->AddResidualBlock(factor, gps_loss_.get(), pose, alignment_.data());
   gps_.push_back({node, p_enu, covariance});
 }
 
