@@ -11,6 +11,12 @@ liosam_test(pipeline_test
   DEPS liosam_pipeline liosam_sim liosam_eval
   TIMEOUT 600)
 
+# The same bag twice, the second time with every core loaded by busy processes: identical files.
+liosam_test(determinism_under_load_test
+  SOURCES determinism_under_load_test.cpp
+  DEPS liosam_pipeline liosam_sim
+  TIMEOUT 600)
+
 # LIO-GPS against LIO-odom on a 30 s simulated drive.
 liosam_test(gps_run_test
   SOURCES gps_run_test.cpp
