@@ -5,31 +5,22 @@
 
 SAMPLES: lines "<newest scan stamp> <VmRSS kB>". Prints RSS and keyframes every 10 minutes of
 bag time, the RSS growth per hour after the first 10 minutes, and a least-squares fit
-RSS = a + b * keyframes + c * hours over those samples: b is the memory per keyframe, c the
-growth the keyframe count does not explain.
+RSS = a + b * keyframes over those samples (b: memory per keyframe; the largest residual:
+how far RSS strays from growing with the keyframes). On repeated laps keyframes grow nearly
+in proportion to time, so the fit cannot tell a per-keyframe from a per-second growth.
 """
 import bisect
 import json
 import sys
 
 
-def solve3(rows, ys):
-    """Least squares for y = a + b*x1 + c*x2 (normal equations, 3x3 Gaussian elimination)."""
-    m = [[0.0] * 4 for _ in range(3)]
-    for (x1, x2), y in zip(rows, ys):
-        v = (1.0, x1, x2)
-        for i in range(3):
-            for j in range(3):
-                m[i][j] += v[i] * v[j]
-            m[i][3] += v[i] * y
-    for col in range(3):
-        pivot = max(range(col, 3), key=lambda r: abs(m[r][col]))
-        m[col], m[pivot] = m[pivot], m[col]
-        for r in range(3):
-            if r != col:
-                f = m[r][col] / m[col][col]
-                m[r] = [a - f * b for a, b in zip(m[r], m[col])]
-    return [m[i][3] / m[i][i] for i in range(3)]
+def fit_line(xs, ys):
+    """Least squares y = a + b * x."""
+    n = len(xs)
+    mx, my = sum(xs) / n, sum(ys) / n
+    sxx = sum((x - mx) ** 2 for x in xs)
+    b = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else 0.0
+    return my - b * mx, b
 
 
 def main():
@@ -47,6 +38,10 @@ def main():
     summary = json.load(open(summary_path))
     if not samples:
         sys.exit("rss_table: no samples")
+    # After the last scan the run writes its maps: those samples are reported apart.
+    last = samples[-1][0]
+    writing = [r for t, r in samples if t == last]
+    samples = [s for s in samples if s[0] < last] or samples
 
     def keyframes_at(t):
         return bisect.bisect_right(keyframe_times, t)
@@ -60,6 +55,8 @@ def main():
     print(f"peak RSS {summary['peak_rss_mib']:.1f} MiB, {summary['scans']} scans, "
           f"{summary['graph']['keyframes']} keyframes, {summary['graph']['loops']['added']} loops, "
           f"{summary['graph']['gps']['added']} GPS factors, RTF {summary['real_time_factor']:.1f}")
+    print(f"RSS at the last scan {samples[-1][1]:.1f} MiB, while writing the outputs up to "
+          f"{max(writing):.1f} MiB")
     if len(marks) < 2:
         return
     (m0, t0, r0, k0), (m1, t1, r1, k1) = marks[0], marks[-1]
@@ -67,10 +64,11 @@ def main():
     print(f"growth {m0}-{m1} min: {(r1 - r0) / hours:.1f} MiB/h, {(k1 - k0) / hours:.0f} keyframes/h, "
           f"{(r1 - r0) * 1024.0 / max(k1 - k0, 1):.1f} KiB per keyframe added")
     late = [s for s in samples if s[0] >= t0]
-    a, b, c = solve3([(keyframes_at(t), t / 3600.0) for t, _ in late], [r for _, r in late])
-    print(f"fit over {len(late)} samples: RSS = {a:.1f} MiB + {b * 1024.0:.1f} KiB * keyframes "
-          f"+ {c:.1f} MiB/h * hours")
-
+    keyframes = [keyframes_at(t) for t, _ in late]
+    a, b = fit_line(keyframes, [r for _, r in late])
+    worst = max(abs(r - (a + b * k)) for (_, r), k in zip(late, keyframes))
+    print(f"fit over {len(late)} samples from minute {m0}: RSS = {a:.1f} MiB + "
+          f"{b * 1024.0:.1f} KiB * keyframes, largest residual {worst:.1f} MiB")
 
 if __name__ == "__main__":
     main()
