@@ -36,7 +36,7 @@ GpsSimulator::GpsSimulator(const TrajectoryModel& trajectory, const GpsParams& p
       enu_(params.origin_lla.x(), params.origin_lla.y(), params.origin_lla.z()),
       t0_(t0),
       rng_(hashKey(seed, 0x6b5)) {
-  slow_error_ = Vec3(rng_.gaussian(), rng_.gaussian(), rng_.gaussian());
+  slow_error_ = rng_.gaussian3();
 }
 
 std::optional<GpsFix> GpsSimulator::next() {
@@ -44,9 +44,9 @@ std::optional<GpsFix> GpsSimulator::next() {
   ++index_;
   // The slow error evolves whether or not a fix is produced.
   const double a = std::exp(-1.0 / (params_.rate * params_.correlation_time));
-  const Vec3 w(rng_.gaussian(), rng_.gaussian(), rng_.gaussian());
+  const Vec3 w = rng_.gaussian3();
   slow_error_ = a * slow_error_ + std::sqrt(1.0 - a * a) * w;
-  const Vec3 white(rng_.gaussian(), rng_.gaussian(), rng_.gaussian());
+  const Vec3 white = rng_.gaussian3();
   if (inOutage(params_, t)) return std::nullopt;
   const Vec3 sigma(params_.sigma_horizontal, params_.sigma_horizontal, params_.sigma_vertical);
   const Vec3 unit = std::sqrt(kSlowShare) * slow_error_ + std::sqrt(1.0 - kSlowShare) * white;

@@ -32,7 +32,7 @@ ImuSample ImuSimulator::next() {
   if (!params_.noisy) return s;
   const double dt = 1.0 / params_.rate;
   const double sq = std::sqrt(dt);
-  auto gauss3 = [&] { return Vec3(rng_.gaussian(), rng_.gaussian(), rng_.gaussian()); };
+  auto gauss3 = [&] { return rng_.gaussian3(); };
   s.gyro += gyro_bias_ + params_.noise.gyr_noise / sq * gauss3();
   s.acc += acc_bias_ + params_.noise.acc_noise / sq * gauss3();
   gyro_bias_ += params_.noise.gyr_bias_noise * sq * gauss3();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <Eigen/Core>
+
 namespace liosam::sim {
 
 /// SplitMix64 finaliser: a bijective mix of 64 bits.
@@ -42,6 +44,16 @@ struct CounterRng {
     const double u1 = uniform();
     const double u2 = uniform();
     return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+  }
+  /// Three standard normals, drawn z first, then y, then x. The order is spelled out because
+  /// Vec3(gaussian(), gaussian(), gaussian()) leaves it to the compiler (GCC evaluates the
+  /// arguments right to left, Clang left to right) and the recordings must not depend on it;
+  /// this is the order the GCC-built simulator always used.
+  Eigen::Vector3d gaussian3() {
+    const double z = gaussian();
+    const double y = gaussian();
+    const double x = gaussian();
+    return Eigen::Vector3d(x, y, z);
   }
 };
 
