@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -22,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "liosam_io_reader_" + name;
+  return ::testing::TempDir() + "liosam_io_reader_" + std::to_string(::getpid()) + "_" + name;
 }
 
 LidarScan makeScan(double stamp, std::size_t n) {

@@ -2,6 +2,7 @@
 #include "liosam/io/bag_writer.hpp"
 
 #include <cstdio>
+#include <unistd.h>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@ namespace liosam::io {
 namespace {
 
 std::string tempBag(const std::string& name) {
-  return ::testing::TempDir() + "liosam_io_" + name + ".bag";
+  return ::testing::TempDir() + "liosam_io_" + std::to_string(::getpid()) + "_" + name + ".bag";
 }
 
 TEST(BagWriter, WritesMessagesWithRecordTimeEqualToHeaderStamp) {

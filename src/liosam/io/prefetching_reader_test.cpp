@@ -1,6 +1,7 @@
 #include "liosam/io/prefetching_reader.hpp"
 
 #include <cstdio>
+#include <unistd.h>
 #include <string>
 #include <variant>
 #include <vector>
@@ -13,7 +14,7 @@ namespace liosam::io {
 namespace {
 
 std::string tempPath(const std::string& name) {
-  return ::testing::TempDir() + "liosam_io_prefetch_" + name;
+  return ::testing::TempDir() + "liosam_io_prefetch_" + std::to_string(::getpid()) + "_" + name;
 }
 
 /// 2 s of 200 Hz IMU, 10 Hz clouds of `points` points (the first point's x = the scan index).
