@@ -11,26 +11,18 @@
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "liosam/pipeline/offline_run.hpp"
+#include "liosam/pipeline/recording_run.hpp"
 #include "liosam/sim/recording.hpp"
 #include "liosam/sim/scenario.hpp"
 
 namespace liosam::pipeline {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 /// One busy-looping child process per requested core while it lives.
 class CpuLoad {
@@ -84,14 +76,7 @@ TEST(DeterminismUnderLoad, SameBagTwiceGivesByteIdenticalOutputs) {
   scenario.name = "campus";
   scenario.scale = 0.045;
   const std::string bag = sim::simulateToDirectory(sim::makeScenario(scenario), dir + "/sim").bag_path;
-  const Config config = loadConfig(dir + "/sim/params.yaml");
-  const auto run = [&](const std::string& out) {
-    RunOptions options;
-    options.bag = bag;
-    options.out_dir = dir + "/" + out;
-    options.quiet = true;
-    return runBag(config, options);
-  };
+  const auto run = [&](const std::string& out) { return test::runRecording(dir, bag, out); };
 
   const nlohmann::json idle = run("idle");
   const unsigned cores = std::max(2u, std::thread::hardware_concurrency());
@@ -110,9 +95,9 @@ TEST(DeterminismUnderLoad, SameBagTwiceGivesByteIdenticalOutputs) {
   for (const char* file : {"trajectory.tum", "trajectory_online.tum", "trajectory_lidar.tum",
                            "trajectory_kitti.txt", "keyframes.tum", "graph.g2o",
                            "map_edges.pcd", "map_planes.pcd", "map_cloud.pcd"}) {
-    const std::string a = slurp(dir + "/idle/" + file);
+    const std::string a = test::readFile(dir + "/idle/" + file);
     EXPECT_FALSE(a.empty()) << file;
-    EXPECT_TRUE(a == slurp(dir + "/loaded/" + file)) << file << " differs under load";
+    EXPECT_TRUE(a == test::readFile(dir + "/loaded/" + file)) << file << " differs under load";
   }
   std::filesystem::remove_all(dir);
 }

@@ -10,9 +10,8 @@
 
 #include <gtest/gtest.h>
 
-#include "liosam/eval/evaluate.hpp"
-#include "liosam/output/trajectory_file.hpp"
 #include "liosam/pipeline/offline_run.hpp"
+#include "liosam/pipeline/recording_run.hpp"
 #include "liosam/sim/recording.hpp"
 #include "liosam/sim/scenario.hpp"
 
@@ -32,19 +31,12 @@ class GpsRunTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   static nlohmann::json run(const std::string& out, bool gps) {
-    RunOptions options;
-    options.bag = bag_;
-    options.out_dir = dir_ + "/" + out;
-    options.quiet = true;
-    Config config = loadConfig(dir_ + "/sim/params.yaml");
-    config.gps.enable = gps;
-    config.loop.enable = false;
-    return runBag(config, options);
+    return test::runRecording(dir_, bag_, out, [&](Config& c) {
+      c.gps.enable = gps;
+      c.loop.enable = false;
+    });
   }
-  static eval::Result evaluate(const std::string& out) {
-    return eval::evaluate(readTrajectory(dir_ + "/sim/groundtruth.tum"),
-                          readTrajectory(dir_ + "/" + out + "/trajectory.tum"));
-  }
+  static eval::Result evaluate(const std::string& out) { return test::evaluateRun(dir_, out); }
   static std::string dir_, bag_;
 };
 std::string GpsRunTest::dir_;

@@ -3,8 +3,6 @@
 #include "liosam/pipeline/offline_run.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <unistd.h>
 
@@ -14,18 +12,12 @@
 #include "liosam/eval/loop_check.hpp"
 #include "liosam/output/g2o_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
+#include "liosam/pipeline/recording_run.hpp"
 #include "liosam/sim/recording.hpp"
 #include "liosam/sim/scenario.hpp"
 
 namespace liosam::pipeline {
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class OfflineRunTest : public ::testing::Test {
  protected:
@@ -43,19 +35,12 @@ class OfflineRunTest : public ::testing::Test {
   /// LIO-odom (GPS and loops off) unless `loops`.
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   static nlohmann::json run(const std::string& out, bool loops = false) {
-    RunOptions options;
-    options.bag = bag_;
-    options.out_dir = dir_ + "/" + out;
-    options.quiet = true;
-    Config config = loadConfig(dir_ + "/sim/params.yaml");
-    config.gps.enable = false;
-    config.loop.enable = loops;
-    return runBag(config, options);
+    return test::runRecording(dir_, bag_, out, [&](Config& c) {
+      c.gps.enable = false;
+      c.loop.enable = loops;
+    });
   }
-  static eval::Result evaluate(const std::string& out) {
-    return eval::evaluate(readTrajectory(dir_ + "/sim/groundtruth.tum"),
-                          readTrajectory(dir_ + "/" + out + "/trajectory.tum"));
-  }
+  static eval::Result evaluate(const std::string& out) { return test::evaluateRun(dir_, out); }
   static std::string dir_, bag_;
 };
 std::string OfflineRunTest::dir_;
@@ -70,10 +55,10 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   EXPECT_EQ(first["graph"]["loops"]["added"], 0);
 
   // Determinism: byte-identical trajectories and keyframes.
-  const std::string a = slurp(dir_ + "/run1/trajectory.tum");
+  const std::string a = test::readFile(dir_ + "/run1/trajectory.tum");
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, slurp(dir_ + "/run2/trajectory.tum"));
-  EXPECT_EQ(slurp(dir_ + "/run1/keyframes.tum"), slurp(dir_ + "/run2/keyframes.tum"));
+  EXPECT_EQ(a, test::readFile(dir_ + "/run2/trajectory.tum"));
+  EXPECT_EQ(test::readFile(dir_ + "/run1/keyframes.tum"), test::readFile(dir_ + "/run2/keyframes.tum"));
 
   // Accuracy against ground truth. Measured on this recording: ATE 0.052 m, end-to-end
   // 0.17 m (0.23 % of 75 m) at 113e91b; ATE 0.068 m, end-to-end 0.23 m since the plane-match
@@ -111,7 +96,7 @@ TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
   EXPECT_EQ(loops.wrong, 0) << "worst " << loops.worst_translation << " m, " << loops.worst_rotation << " deg";
 
   // The online trajectory is what was estimated at the time; the corrected one differs.
-  EXPECT_NE(slurp(dir_ + "/loops/trajectory.tum"), slurp(dir_ + "/loops/trajectory_online.tum"));
+  EXPECT_NE(test::readFile(dir_ + "/loops/trajectory.tum"), test::readFile(dir_ + "/loops/trajectory_online.tum"));
   EXPECT_EQ(readTrajectory(dir_ + "/loops/trajectory.tum").size(),
             readTrajectory(dir_ + "/loops/trajectory_online.tum").size());
 }
