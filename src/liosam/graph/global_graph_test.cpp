@@ -49,7 +49,7 @@ struct Stream {
         f.t = keyframes[i].t + a;
         f.kind = GpsFix::Kind::Local;
         const Vec3 p = (1 - a) * truth[i].translation() + a * truth[i + 1].translation();
-        f.value = enu_in_map.T_map_enu().inverse() * p + Vec3(n(rng), n(rng), n(rng));
+        f.value = enu_in_map.T_map_enu().inverse() * p + test_paths::draw3(n, rng);
         f.covariance = Mat3::Identity() * 0.09;
         out.push_back(f);
       }

@@ -104,7 +104,8 @@ TEST(PoseGraph, GpsFactorsRecoverTheUnknownYawOfTheEnuFrame) {
   std::vector<Vec3> enu, map;
   std::vector<int> nodes;
   for (int i = 0; i <= g.last(); i += 5) {
-    const Vec3 p = truth.T_map_enu().inverse() * g.truth[i].translation() + Vec3(n(rng), n(rng), n(rng));
+    const Vec3 p =
+        truth.T_map_enu().inverse() * g.truth[i].translation() + test_paths::draw3(n, rng);
     nodes.push_back(i);
     enu.push_back(p);
     map.push_back(g.odometry[i].translation());

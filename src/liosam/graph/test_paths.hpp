@@ -9,6 +9,18 @@
 
 namespace liosam::graph::test_paths {
 
+/// Three draws of `n` as (x, y, z), z drawn first, then y, then x: the order GCC evaluates
+/// Vec3(n(rng), n(rng), n(rng)) in. Spelled out because that expression leaves the order to
+/// the compiler (Clang evaluates left to right) and the tests must see the same data whichever
+/// compiler built them; this is the data their thresholds were set on.
+template <class Distribution, class Engine>
+Vec3 draw3(Distribution& n, Engine& rng) {
+  const double z = n(rng);
+  const double y = n(rng);
+  const double x = n(rng);
+  return Vec3(x, y, z);
+}
+
 /// A closed square of side `side` metres with a node every `step` metres, turning left by
 /// 90 deg at the corners, gently rising and falling; the last node is back at the start.
 inline std::vector<Pose> square(double side, double step) {
@@ -47,9 +59,10 @@ inline std::vector<Pose> driftingOdometry(const std::vector<Pose>& truth, double
     Pose d = truth[i].inverse() * truth[i + 1];
     const double dist = d.translation().norm();
     d.translation() *= 1.0 + scale_error;
-    d.translation() += sigma_t * Vec3(n(rng), n(rng), n(rng));
-    const Vec3 w(0.1 * sigma_r * n(rng), 0.1 * sigma_r * n(rng),
-                 yaw_per_metre * dist + sigma_r * n(rng));
+    d.translation() += sigma_t * draw3(n, rng);
+    const Vec3 e = draw3(n, rng);
+    const Vec3 w(0.1 * sigma_r * e.x(), 0.1 * sigma_r * e.y(),
+                 yaw_per_metre * dist + sigma_r * e.z());
     d.linear() = d.linear() * so3::exp(w).toRotationMatrix();
     rel.push_back(d);
   }

@@ -59,11 +59,22 @@ void expectJacobianMatchesNumeric(const ceres::CostFunction& cost, std::vector<d
   }
 }
 
+/// Three standard normals as (x, y, z), z drawn first, then y, then x: the order GCC
+/// evaluates Vec3(n(rng), n(rng), n(rng)) in. Spelled out because that expression leaves the
+/// order to the compiler (Clang evaluates left to right) and a Clang build must test the same
+/// poses.
+Vec3 normal3(std::normal_distribution<double>& n, std::mt19937_64& rng) {
+  const double z = n(rng);
+  const double y = n(rng);
+  const double x = n(rng);
+  return Vec3(x, y, z);
+}
+
 Pose randomPose(std::mt19937_64& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   Pose T = Pose::Identity();
-  T.linear() = so3::exp(Vec3(n(rng), n(rng), n(rng))).toRotationMatrix();
-  T.translation() = Vec3(n(rng), n(rng), n(rng)) * 3.0;
+  T.linear() = so3::exp(normal3(n, rng)).toRotationMatrix();
+  T.translation() = normal3(n, rng) * 3.0;
   return T;
 }
 

@@ -72,16 +72,26 @@ Pose extrinsic() {
   return T_imu_lidar;
 }
 
+/// Three draws of `u` as (x, y, z), z drawn first, then y, then x: the order GCC evaluates
+/// Eigen::Vector3d(u(rng), u(rng), u(rng)) in. Spelled out because that expression leaves the
+/// order to the compiler (Clang evaluates left to right) and a Clang build must test the same
+/// correspondences.
+Eigen::Vector3d draw3(std::uniform_real_distribution<double>& u, std::mt19937& rng) {
+  const double z = u(rng);
+  const double y = u(rng);
+  const double x = u(rng);
+  return Eigen::Vector3d(x, y, z);
+}
+
 Correspondences someCorrespondences() {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d extent(10, 10, 2);
   Correspondences c;
-  for (int i = 0; i < 4; ++i) {
-    c.lines.push_back({Eigen::Vector3d(10 * u(rng), 10 * u(rng), 2 * u(rng)),
-                       Eigen::Vector3d(u(rng), u(rng), u(rng)),
-                       Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), 0.5 + 0.5 * u(rng)});
-    c.planes.push_back({Eigen::Vector3d(10 * u(rng), 10 * u(rng), 2 * u(rng)),
-                        Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), u(rng),
+  for (int i = 0; i < 4; ++i) {  // a braced list is evaluated left to right
+    c.lines.push_back({draw3(u, rng).cwiseProduct(extent), draw3(u, rng),
+                       draw3(u, rng).normalized(), 0.5 + 0.5 * u(rng)});
+    c.planes.push_back({draw3(u, rng).cwiseProduct(extent), draw3(u, rng).normalized(), u(rng),
                         0.5 + 0.5 * u(rng)});
   }
   return c;

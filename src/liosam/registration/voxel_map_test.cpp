@@ -51,7 +51,12 @@ TEST(VoxelMap, KnnEqualsBruteForceWithinTheRadius) {
   std::uniform_real_distribution<double> u(-9.0, 9.0);
   int with_neighbours = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const Eigen::Vector3d q(u(rng), u(rng), 0.3 * u(rng));
+    // z drawn first, then y, then x: the order GCC evaluates q(u(rng), u(rng), 0.3 * u(rng))
+    // in, spelled out so a Clang build (left to right) queries the same points.
+    const double qz = 0.3 * u(rng);
+    const double qy = u(rng);
+    const double qx = u(rng);
+    const Eigen::Vector3d q(qx, qy, qz);
     for (int k : {1, 5, 16}) {
       const Neighbors got = map.knn(q, k);
       const auto expected = bruteForceKnn(points, q, 1.0);
