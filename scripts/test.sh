@@ -1,11 +1,22 @@
 #!/usr/bin/env bash
 # The whole test suite: install packages, build, run every unit and integration test (ctest),
-# then fuzz the PointCloud2 decoder for a bounded time. CI runs exactly this (.ci/run).
+# run the unit tests of the lower layers again under ASan + UBSan, then fuzz the PointCloud2
+# decoder for a bounded time. CI runs exactly this (.ci/run); each step prints its wall time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
-bash scripts/build.sh
-ctest --test-dir build --output-on-failure -j2 --timeout 900
+step() {
+  local start=$SECONDS
+  "$@"
+  echo "test.sh: '$*' took $((SECONDS - start)) s"
+}
+step bash scripts/install_deps.sh
+step bash scripts/build.sh
+step ctest --test-dir build --output-on-failure -j2 --timeout 900
+# Sanitized (Clang, build-asan/): core, io, output, imu, frontend, registration and odometry,
+# only their libraries and tests, about 830 CPU-s (the whole sanitized build alone is about
+# 2000). Slowest first: imu_test and registration_test take 50 and 40 CPU-s to run.
+step bash scripts/sanitize.sh imu_test registration_test io_test io_fuzz_replay_test \
+  frontend_test odometry_test output_test core_test
 if [ -f scripts/fuzz_pointcloud2.sh ]; then
-  bash scripts/fuzz_pointcloud2.sh "${LIOSAM_FUZZ_SECONDS:-60}"
+  step bash scripts/fuzz_pointcloud2.sh "${LIOSAM_FUZZ_SECONDS:-60}"
 fi
