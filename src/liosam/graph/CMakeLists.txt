@@ -3,6 +3,7 @@ liosam_module(graph
     information.cpp
     between_factor.cpp
     gps_factor.cpp
+    tilt_factor.cpp
     pose_graph.cpp
     covariance_tracker.cpp
     gps_converter.cpp

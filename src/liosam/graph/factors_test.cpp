@@ -6,6 +6,7 @@
 #include "liosam/graph/between_factor.hpp"
 #include "liosam/graph/gps_factor.hpp"
 #include "liosam/graph/information.hpp"
+#include "liosam/graph/tilt_factor.hpp"
 #include "liosam/imu/pose_manifold.hpp"
 
 namespace liosam::graph {
@@ -112,6 +113,33 @@ TEST(GpsFactor, ZeroWhenTheAlignmentMapsTheFixOntoThePose) {
   double r[3];
   f.Evaluate(params, r, nullptr);
   EXPECT_LT(Eigen::Map<Vec3>(r).norm(), 1e-12);
+}
+
+TEST(TiltFactor, ZeroAtTheMeasuredTiltBlindToYawAndPositionJacobiansMatchNumeric) {
+  const Pose measured = makePose(Vec3(1, 2, 3), Vec3(0.05, -0.08, 1.3));
+  const Vec3 up = measured.linear().transpose() * Vec3::UnitZ();
+  const double sigma = 0.01;
+  const TiltFactor f(up, sigma);
+  auto residual = [&](const Pose& T) {
+    const std::vector<double> b = block(T);
+    const double* params[] = {b.data()};
+    Eigen::Vector2d r;
+    f.Evaluate(params, r.data(), nullptr);
+    return r;
+  };
+  EXPECT_LT(residual(measured).norm(), 1e-12);
+  // Yaw and translation leave the direction of gravity in the body frame unchanged.
+  Pose yawed = measured;
+  yawed.linear() = Eigen::AngleAxisd(0.9, Vec3::UnitZ()).toRotationMatrix() * measured.linear();
+  yawed.translation() += Vec3(5, -3, 8);
+  EXPECT_LT(residual(yawed).norm(), 1e-9);
+  // A tilt of 0.02 rad about a horizontal world axis is 2 sigma.
+  Pose tilted = measured;
+  tilted.linear() = Eigen::AngleAxisd(0.02, Vec3(1, 1, 0).normalized()).toRotationMatrix() * measured.linear();
+  EXPECT_NEAR(residual(tilted).norm(), std::sin(0.02) / sigma, 1e-9);
+  expectJacobiansMatch(f, {block(tilted)});
+  EXPECT_THROW(TiltFactor(Vec3::Zero(), sigma), std::invalid_argument);
+  EXPECT_THROW(TiltFactor(up, 0.0), std::invalid_argument);
 }
 
 TEST(AlignGps, RecoversYawAndTranslation) {

@@ -70,6 +70,8 @@ void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, 
     covariance_.addFromOdometry(from, T_from, T_rel, information);
     path_.push_back(path_.back() + T_rel.translation().norm());
   }
+  graph_.addTilt(static_cast<int>(index), kf.T_world_imu.linear().transpose() * Vec3::UnitZ(),
+                 params_.tilt_sigma);
   if (params_.loop_enable) loops_.addKeyframe(kf);
   times_.push_back(kf.t);
   const Pose placed = graph_.pose(static_cast<int>(index));

@@ -15,7 +15,9 @@
 //
 // Consistency with the odometry: the relative motion of a new keyframe is read from the
 // odometry's own poses of it and of the previous keyframe (both in the odometry's current
-// frame), so it is right whether or not the caller applied the last correction.
+// frame), so it is right whether or not the caller applied the last correction. Its roll and
+// pitch, which the odometry observes absolutely through gravity, become a tilt factor
+// (tilt_factor.hpp): corrections move yaw and position, not the direction of gravity.
 // update() returns true when some keyframe moved by more than correction_translation /
 // correction_rotation since the poses last reported; smaller changes are kept in poses()
 // without asking the odometry to rebuild its map.
@@ -41,6 +43,10 @@ struct GlobalGraphParams {
   bool loop_enable = true;
   PoseGraphParams graph;
   InformationBounds odometry_bounds;
+  /// rad, sigma of each keyframe's tilt factor (tilt_factor.hpp): the largest rms tilt error
+  /// of LIO-odom keyframes against ground truth on the simulator's full scenarios (campus
+  /// 0.16 deg, drive 0.15, park 0.45 with its odometry failure, 0.21 before it): 0.46 deg.
+  double tilt_sigma = 0.008;
   GpsConverterParams gps;
   GpsGateParams gps_gate;  // once aligned, fixes far from the estimate are rejected
   LoopClosureParams loop;

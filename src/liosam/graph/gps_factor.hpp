@@ -8,9 +8,13 @@
 // Parameter blocks: pose[7] (T_world_imu; the antenna is taken to be at the IMU origin) and
 // alignment[4]. Residual, in the ENU frame where the fix covariance is given:
 //   e = Rz(yaw)^T (p - t) - z_enu,   r = S e
-// with 3 rows when the elevation is used, else the 2 horizontal rows (LIO-SAM replaces the
-// fix's z by the estimate when useGpsElevation is false: the same as no z residual; tz is
-// then held constant by the graph).
+// with 3 rows when the elevation is used, else the 2 horizontal rows and tz held constant.
+// Without elevation this is NOT LIO-SAM's factor: LIO-SAM keeps a z row, with the fix's z
+// replaced by the newest keyframe's current z estimate and variance max(0.01, 1) = 1 m^2
+// (its noise floor), a soft prior that holds z where the odometry had it at each GPS
+// keyframe. Here z has no GPS row at all; it follows the odometry factors, and the tilt
+// factors (tilt_factor.hpp) keep the solve from tilting keyframes (and so moving z) to fit
+// the horizontal rows, which without them diverged the simulated park (see there).
 #include <vector>
 
 #include <ceres/cost_function.h>

@@ -10,6 +10,7 @@
 
 #include "liosam/core/so3.hpp"
 #include "liosam/graph/between_factor.hpp"
+#include "liosam/graph/tilt_factor.hpp"
 #include "liosam/imu/prior_factors.hpp"
 
 namespace liosam::graph {
@@ -62,6 +63,11 @@ void PoseGraph::addLoop(int from, int to, const Pose& T_from_to, const Matrix6d&
   losses_.push_back(std::make_unique<ceres::CauchyLoss>(params_.loop_cauchy_metres / rms_sigma));
   problem_->AddResidualBlock(factor, losses_.back().get(), a, b);
   edges_.push_back({EdgeKind::Loop, from, to, T_from_to, information});
+}
+
+void PoseGraph::addTilt(int node, const Vec3& up_in_body, double sigma) {
+  double* const pose = block(node);
+  problem_->AddResidualBlock(new TiltFactor(up_in_body, sigma), nullptr, pose);
 }
 
 void PoseGraph::initializeGpsAlignment(const GpsAlignment& alignment) {

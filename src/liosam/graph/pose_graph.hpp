@@ -2,8 +2,9 @@
 // The keyframe pose graph (paper Sec. III-A/D/E), in Ceres: one pose node per keyframe
 // (T_world_imu, parameter block layout of imu/pose_manifold.hpp), a prior on the first node,
 // relative-pose factors for lidar odometry (plain least squares) and loop closures (Cauchy
-// kernel), and unary GPS position factors (Huber kernel) through the estimated GPS-to-map
-// alignment (gps_factor.hpp).
+// kernel), unary tilt factors holding each keyframe's roll and pitch near the odometry's
+// gravity-referenced estimate (tilt_factor.hpp), and unary GPS position factors (Huber
+// kernel) through the estimated GPS-to-map alignment (gps_factor.hpp).
 //
 // optimize() solves the whole graph; deciding when to call it (only when a loop or GPS
 // factor was added: a new node placed by its odometry factor alone already is the optimum)
@@ -72,6 +73,8 @@ class PoseGraph {
   /// Both throw std::out_of_range for an unknown node.
   void addOdometry(int from, int to, const Pose& T_from_to, const Matrix6d& information);
   void addLoop(int from, int to, const Pose& T_from_to, const Matrix6d& information);
+  /// A tilt factor on `node` (tilt_factor.hpp; throws std::out_of_range for an unknown node).
+  void addTilt(int node, const Vec3& up_in_body, double sigma);
 
   bool hasGpsAlignment() const { return gps_aligned_; }
   /// Adds the alignment block at this initial value (throws std::logic_error if present).
