@@ -60,9 +60,10 @@ void GlobalGraph::addKeyframe(const std::vector<odometry::Keyframe>& keyframes, 
     const odometry::Keyframe& prev = keyframes[index - 1];
     const Pose T_rel = prev.T_world_imu.inverse() * kf.T_world_imu;
     const Pose T_imu_lidar = kf.T_world_imu.inverse() * kf.T_world_lidar;
-    const Matrix6d information = clampInformation(
-        relativeInformation(kf.information, prev.T_world_imu, kf.T_world_lidar, T_imu_lidar),
-        params_.odometry_bounds);
+    const Matrix6d information =
+        params_.odometry_information_scale *
+        clampInformation(relativeInformation(kf.information, prev.T_world_imu, kf.T_world_lidar, T_imu_lidar),
+                         params_.odometry_bounds);
     const int from = static_cast<int>(index) - 1;
     const Pose T_from = graph_.pose(from);
     const int node = graph_.addNode(T_from * T_rel);

@@ -43,6 +43,21 @@ struct GlobalGraphParams {
   bool loop_enable = true;
   PoseGraphParams graph;
   InformationBounds odometry_bounds;
+  /// The odometry factors' information is the keyframe's (odometry::kLidarInformationScale x
+  /// registration information) seen through the relative pose and clamped, then multiplied by
+  /// this (sigmas x 0.25). Calibrated on LIO-odom runs of the simulator's full scenarios:
+  /// keyframe pairs N apart, rms relative position error against ground truth divided by the
+  /// rms sigma the unscaled factors predict for the chain between them (N = 50 / 200 / 500+):
+  ///   drive 0.40 / 0.32 / 0.27, walking (120 s) 0.33 / 0.27 / -, campus 0.22 / 0.13 / 0.09,
+  ///   park up to 2100 s (before its odometry failure) median 0.18 / 0.13 / 0.14 (rms 2.0 /
+  ///   0.65 / 0.16: a heavy tail of registration jumps, not drift);
+  /// rotation 0.07-0.25 everywhere. Unscaled, the factors predicted 3-10x the real drift and
+  /// noisy GPS fixes outweighed a better odometry (full campus LIO-GPS end-to-end 1.83 m,
+  /// LIO-odom 0.54 m). 0.25 is about the median of the scenarios' ratios at 50-200 keyframes
+  /// (drive's 0.4 is then 1.3-1.6x overconfident, campus 1.1-2x conservative). Full-length
+  /// LIO-GPS, with the tilt factors, scale 6.25 -> 16: drive ATE 0.376 -> 0.252 m, end-to-end
+  /// 0.98 -> 0.57 m; campus ATE 0.431 -> 0.276 m, end-to-end 1.49 -> 0.99 m.
+  double odometry_information_scale = 16.0;
   /// rad, sigma of each keyframe's tilt factor (tilt_factor.hpp): the largest rms tilt error
   /// of LIO-odom keyframes against ground truth on the simulator's full scenarios (campus
   /// 0.16 deg, drive 0.15, park 0.45 with its odometry failure, 0.21 before it): 0.46 deg.

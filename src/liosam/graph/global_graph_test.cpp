@@ -61,6 +61,9 @@ GlobalGraphParams gpsOnly() {
   GlobalGraphParams p;
   p.loop_enable = false;
   p.gps.correlation_time = 0.0;  // Stream::fixes() has independent errors
+  // Stream's information is exactly its random-walk drift: no calibration of the real
+  // odometry's information (GlobalGraphParams::odometry_information_scale) applies.
+  p.odometry_information_scale = 1.0;
   return p;
 }
 

@@ -21,7 +21,9 @@
 // Clamping: in units of (min_sigma_position, min_sigma_rotation) the eigenvalues of the
 // information are clamped to [1/max_sigma_factor^2, 1]: no direction is more certain than
 // the minimum sigmas, none less certain than max_sigma_factor times them. So degenerate
-// scans (zero information along a direction) still give a usable, weak factor.
+// scans (zero information along a direction) still give a usable, weak factor. The global
+// graph then scales the clamped odometry information by its calibration
+// (GlobalGraphParams::odometry_information_scale), so there the bounds are 0.25x these sigmas.
 #include <Eigen/Core>
 
 #include "liosam/core/types.hpp"
