@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -129,6 +131,41 @@ TEST(PoseGraph, GpsFactorsRecoverTheUnknownYawOfTheEnuFrame) {
     truth_enu.push_back(truth.T_map_enu().inverse() * g.truth[i]);
   }
   EXPECT_LT(horizontalRmsError(est_enu, truth_enu), 0.2);
+}
+
+TEST(PoseGraph, TiltFactorsKeepTwoDimensionalGpsFromTiltingTheChain) {
+  // A 60 m straight climbing at 2 deg whose odometry is 10 % long against 2-D fixes: pitching
+  // the chain further shortens it horizontally (26 deg would fit both), and without elevation
+  // nothing holds z. The tilt factors must leave the misfit to the translations. Odometry
+  // sigmas of the simulated park's factors before their calibration: 7 cm, 5 mrad per step.
+  Matrix6d information = Matrix6d::Zero();
+  information.diagonal() << Vec3::Constant(1.0 / (0.07 * 0.07)), Vec3::Constant(1.0 / (0.005 * 0.005));
+  const Mat3 R = Eigen::AngleAxisd(-2.0 * M_PI / 180.0, Vec3::UnitY()).toRotationMatrix();  // nose up
+  auto maxTiltChange = [&](bool with_tilt) {
+    PoseGraph graph;
+    const int n = 61;
+    Pose step = Pose::Identity();
+    step.translation() = Vec3(1.0, 0.0, 0.0);
+    for (int i = 0; i < n; ++i) {
+      Pose T = Pose::Identity();
+      T.linear() = R;
+      T.translation() = static_cast<double>(i) * (R * Vec3::UnitX());
+      graph.addNode(T);
+      if (with_tilt) graph.addTilt(i, R.transpose() * Vec3::UnitZ(), 0.008);
+      if (i > 0) graph.addOdometry(i - 1, i, step, information);
+    }
+    graph.initializeGpsAlignment(GpsAlignment{});
+    const double horizontal = (R * Vec3::UnitX()).x();
+    for (int i = 0; i < n; i += 5) graph.addGps(i, Vec3(0.9 * horizontal * i, 0.0, 0.0), Mat3::Identity() * 0.09);
+    EXPECT_TRUE(graph.optimize().usable);
+    double change = 0.0;
+    for (const Pose& T : graph.poses())
+      change = std::max(change, so3::log(Mat3(R.transpose() * T.linear())).norm());
+    return change * 180.0 / M_PI;
+  };
+  // Measured: 2.9 deg without the tilt factors, 0.002 deg with them.
+  EXPECT_GT(maxTiltChange(false), 1.5);  // what the tilt factors prevent
+  EXPECT_LT(maxTiltChange(true), 0.1);
 }
 
 TEST(PoseGraph, UnknownNodeThrows) {
