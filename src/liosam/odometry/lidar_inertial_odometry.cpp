@@ -29,10 +29,18 @@ double scanEndTime(const LidarScan& scan, double scan_period) {
   return scan.stamp + last;
 }
 
-/// Registration information is that of independent residuals; the residuals of one scan are
-/// strongly correlated (same surfaces, same calibration), so it is scaled down to the
-/// accuracy scan-to-map matching really reaches.
-constexpr double kLidarInformationScale = 0.01;
+/// The lidar factor weighs the scan-to-map residuals as independent, each with the range
+/// noise of a VLP-16-class lidar (2 cm; datasheet +-3 cm; the simulator's 2 cm). The
+/// registration's information is computed with MatcherParams::point_sigma (5 cm), hence
+/// the factor information = registration information * (5 cm / 2 cm)^2. Measured against
+/// the former 0.01 (end-to-end m, simulator, LIO-odom): park 120 s 9.33 -> 0.92, campus
+/// 120 s 0.36 -> 0.17, drive 180 s 4.81 -> 0.88, walking 555 s 0.78 -> 0.20; rotation ATE
+/// 0.030 -> 0.029 m. Scales 1, 3, 10 and 30 lie on the same monotone curve (30: park 0.73,
+/// drive 0.72, walking 0.15, campus 0.18); 2 cm is the physical value, not the best fit.
+constexpr double kLidarPointSigma = 0.02;
+/// The keyframe graph's between factors (graph/information.hpp) were calibrated with the
+/// former window weighting, 0.01 x the registration information; they keep it.
+constexpr double kKeyframeInformationScale = 0.01;
 /// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
 constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
@@ -174,7 +182,8 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
       static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid ||
       static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid;
   if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enough_features) {
-    lidar = LidarMeasurement{reg.T_world_lidar, kLidarInformationScale * reg.information};
+    const double factor_scale = std::pow(matcher_.point_sigma / kLidarPointSigma, 2);
+    lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * reg.information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
     // counted. The estimator weighs every direction by the registration's information, so
     // along weak directions the IMU prediction dominates by itself; projecting the
@@ -255,7 +264,7 @@ void LidarInertialOdometry::finishScan(ScanResult& result, const frontend::Featu
   last_lidar_pose_ = StampedPose{state.t, state.pose()};
   if (lidar && selector_.isKeyframe(T_wl)) {
     selector_.accept(T_wl);
-    addKeyframe(result, features, lidar->information);
+    addKeyframe(result, features, kKeyframeInformationScale * result.registration.information);
   }
   result.timings.map_ms = msSince(t0);
   imu_.pruneBefore(state.t - kImuHistory);

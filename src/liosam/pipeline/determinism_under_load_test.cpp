@@ -71,7 +71,10 @@ TEST(DeterminismUnderLoad, SameBagTwiceGivesByteIdenticalOutputs) {
                            ("liosam_determinism_test_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   // Campus scaled to a 54 m loop (44 s, 437 scans): keyframes, loop closures and graph
-  // corrections. Release: ~17 s of CPU to simulate, ~6 s per run.
+  // solves. Release: ~17 s of CPU to simulate, ~6 s per run. Since the lidar factor weighs
+  // residuals at 2 cm the odometry drifts 1.2 cm over the loop (still 1.2 cm with a 5 s lidar
+  // outage), below the graph's 2 cm correction threshold: no correction is reported here,
+  // and none on the 95 s campus loop (--scale 0.1, 15 loops, 2 GPS factors) either.
   sim::ScenarioOptions scenario;
   scenario.name = "campus";
   scenario.scale = 0.045;
@@ -88,7 +91,7 @@ TEST(DeterminismUnderLoad, SameBagTwiceGivesByteIdenticalOutputs) {
   // The run went through every stage whose order could depend on scheduling.
   EXPECT_GT(idle["graph"]["keyframes"].get<int>(), 50);
   EXPECT_GE(idle["graph"]["loops"]["added"].get<int>(), 1);
-  EXPECT_GE(idle["graph"]["corrections"].get<int>(), 1);
+  EXPECT_GE(idle["graph"]["solves"].get<int>(), 1);
   EXPECT_EQ(idle["odometry"], loaded["odometry"]);
   EXPECT_EQ(idle["graph"], loaded["graph"]);
 

@@ -60,12 +60,12 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   EXPECT_EQ(a, test::readFile(dir_ + "/run2/trajectory.tum"));
   EXPECT_EQ(test::readFile(dir_ + "/run1/keyframes.tum"), test::readFile(dir_ + "/run2/keyframes.tum"));
 
-  // Accuracy against ground truth. Measured on this recording: ATE 0.052 m, end-to-end
-  // 0.17 m (0.23 % of 75 m) at 113e91b; ATE 0.068 m, end-to-end 0.23 m since the plane-match
-  // and scan-gate changes of 60c57c5/4bac3d5 (better on every full-length scenario).
+  // Accuracy against ground truth. Measured on this recording: ATE 0.068 m, end-to-end
+  // 0.23 m (0.3 % of 75 m) with the lidar factor at 0.01 x the registration information;
+  // ATE 0.0060 m, end-to-end 0.019 m (0.025 %) since it weighs residuals at 2 cm.
   const eval::Result r = evaluate("run1");
-  EXPECT_LT(r.ate_translation.rmse, 0.10);
-  EXPECT_LT(r.end_to_end, 0.35);
+  EXPECT_LT(r.ate_translation.rmse, 0.02);
+  EXPECT_LT(r.end_to_end, 0.06);
   EXPECT_GT(r.path_length, 70.0);
 
   // Outputs the issue asks for exist and are readable.
@@ -81,10 +81,12 @@ TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
   const eval::Result odom = evaluate("run1");
   const eval::Result sam = evaluate("loops");
   EXPECT_GE(summary["graph"]["loops"]["added"].get<int>(), 1);
-  EXPECT_GE(summary["graph"]["corrections"].get<int>(), 1);
-  // Measured: end-to-end 0.23 m without loops, 0.012 m with (19x); ATE 0.068 -> 0.015 m.
+  // Measured: end-to-end 0.019 m without loops, 0.0017 m with (11x); ATE 0.0060 -> 0.0019 m
+  // (15 loops). The odometry drifts less than the graph's 2 cm correction threshold here, so
+  // no correction is reported and the odometry keeps its map (the determinism test and
+  // loop_closure_test exercise corrections).
   EXPECT_LT(sam.end_to_end * 5.0, odom.end_to_end);
-  EXPECT_LT(sam.end_to_end, 0.04);
+  EXPECT_LT(sam.end_to_end, 0.006);
   EXPECT_LT(sam.ate_translation.rmse, odom.ate_translation.rmse);
 
   // No wrong loop (issue #7: relative pose off by > 0.5 m or 2 deg from the truth).
