@@ -48,6 +48,9 @@ constexpr double kMaxJump = 2.0;
 /// IMU history kept behind the newest state (s), and needed before the first scan.
 constexpr double kImuHistory = 2.0;
 constexpr double kImuBeforeFirstScan = 1.0;
+/// An unregistered scan this far (m) from the newest keyframe restarts the map (finishScan):
+/// beyond the local map's reach of a VLP-16 scan, well past any keyframe spacing.
+constexpr double kReseedDistance = 10.0;
 
 Matrix15d restartCovariance() {
   Vector15d sigma;
@@ -178,10 +181,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   // kind suffices, since the estimator weighs the scan by its information: a corridor's
   // scans have ~5 edges and ~700 plane matches, and skipping them left the IMU alone for
   // minutes (the simulator's full corridor diverged by a kilometre).
-  const bool enough_features =
-      static_cast<int>(fe.features.edges.size()) >= config_.features.edge_min_valid ||
-      static_cast<int>(fe.features.planes.size()) >= config_.features.surf_min_valid;
-  if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enough_features) {
+  if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enoughFeatures(fe.features)) {
     const double factor_scale = std::pow(matcher_.point_sigma / kLidarPointSigma, 2);
     lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * reg.information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
@@ -265,10 +265,28 @@ void LidarInertialOdometry::finishScan(ScanResult& result, const frontend::Featu
   if (lidar && selector_.isKeyframe(T_wl)) {
     selector_.accept(T_wl);
     addKeyframe(result, features, kKeyframeInformationScale * result.registration.information);
+  } else if (!lidar && result.status == ScanStatus::ImuOnly && enoughFeatures(features) &&
+             selector_.isKeyframe(T_wl) &&
+             (T_wl.translation() - keyframes_.back().T_world_lidar.translation()).norm() >
+                 kReseedDistance) {
+    // A scan with features that found nothing in the map, far from the last keyframe: the
+    // map does not reach here (e.g. after a lidar outage at speed). It becomes a keyframe at
+    // the IMU's pose, carrying no information, so the next scans register against it.
+    spdlog::warn("t={:.3f}: {:.1f} m from the last keyframe and nothing in the map matched; "
+                 "the map restarts from this scan at the IMU's pose",
+                 result.stamp, (T_wl.translation() - keyframes_.back().T_world_lidar.translation()).norm());
+    ++counters_.map_reseeds;
+    selector_.accept(T_wl);
+    addKeyframe(result, features, Matrix6d::Zero());
   }
   result.timings.map_ms = msSince(t0);
   imu_.pruneBefore(state.t - kImuHistory);
   ++counters_.scans;
+}
+
+bool LidarInertialOdometry::enoughFeatures(const frontend::Features& features) const {
+  return static_cast<int>(features.edges.size()) >= config_.features.edge_min_valid ||
+         static_cast<int>(features.planes.size()) >= config_.features.surf_min_valid;
 }
 
 void LidarInertialOdometry::restart(const imu::NavState& state,

@@ -62,6 +62,9 @@ struct OdometryCounters {
   std::size_t waiting_for_imu = 0;  // scans dropped before the IMU could initialize
   std::size_t constant_velocity_deskew = 0;
   std::size_t imu_gap_scans = 0;  // predicted at constant velocity across a long IMU gap
+  /// Keyframes made from unregistered scans where the map did not reach (after a lidar
+  /// outage the platform can be far from every keyframe; without one nothing registers).
+  std::size_t map_reseeds = 0;
 };
 
 class LidarInertialOdometry {
@@ -94,6 +97,8 @@ class LidarInertialOdometry {
   std::optional<ScanResult> initialize(const LidarScan& scan, double scan_end);
   /// Restarts the window at `state` with a wide prior after a failure or a correction.
   void restart(const imu::NavState& state, const std::optional<LidarMeasurement>& lidar);
+  /// LIO-SAM's feature gate: enough edges or enough planes (either kind suffices).
+  bool enoughFeatures(const frontend::Features& features) const;
   /// Keyframe decision, local map, IMU pruning and counting, once result.state is final.
   void finishScan(ScanResult& result, const frontend::Features& features,
                   const std::optional<LidarMeasurement>& lidar);

@@ -24,6 +24,32 @@ TEST(OdometrySim, DriveStartOfMotionStaysOnTheTruth) {
   EXPECT_LT(run.maxPositionError(), 0.2);
 }
 
+// A 4 s lidar outage at about 13 m/s: the first scan after it is 52 m from the newest
+// keyframe, beyond the local map. It used to find no correspondence and, since only
+// registered scans made keyframes, so did every later scan: the rest of the drive ran on the
+// IMU alone (end-to-end 5.8 m after 30 s). Now that scan restarts the map at the IMU's pose
+// and the next scans register. Cost: ~15 s.
+TEST(OdometrySim, LidarOutageAtSpeedRestartsTheMapAndRegistersAgain) {
+  sim::ScenarioOptions options;
+  options.name = "drive";
+  options.duration = 20.0;
+  const test::SimRun run =
+      test::runScenario(options, [](double t) { return t >= 10.0 && t < 14.0; });
+  ASSERT_GT(run.scans.size(), 140u);  // 20 s less the outage and the IMU's first second
+  // The truth moved more than 40 m during the outage.
+  const double t0 = run.scenario.start_time;
+  Vec3 before = Vec3::Zero(), after = Vec3::Zero();
+  for (const test::SimRunScan& s : run.scans) {
+    if (s.result.state.t - t0 < 10.0) before = s.truth.translation();
+    if (after.isZero() && s.result.state.t - t0 > 14.0) after = s.truth.translation();
+  }
+  EXPECT_GT((after - before).norm(), 40.0);
+  EXPECT_EQ(run.counters.map_reseeds, 1u);
+  EXPECT_LE(run.counters.imu_only, 2u);
+  EXPECT_EQ(run.counters.reinitializations, 0u);
+  EXPECT_LT(run.maxPositionError(), 1.0);  // measured 0.41 m
+}
+
 // Biases after 30 s of a handheld walk (start still, then sharp turns), against the
 // simulator's own bias random walks. The gyro bias is the target (0.002 rad/s). Of
 // the accelerometer bias only the component along gravity at the still start is checked:

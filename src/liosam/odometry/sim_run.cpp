@@ -18,7 +18,7 @@ double SimRun::maxPositionError() const {
   return worst;
 }
 
-SimRun runScenario(const sim::ScenarioOptions& options) {
+SimRun runScenario(const sim::ScenarioOptions& options, const std::function<bool(double)>& drop_scan) {
   SimRun run;
   run.scenario = sim::makeScenario(options);
   const sim::Scenario& sc = run.scenario;
@@ -56,6 +56,7 @@ SimRun runScenario(const sim::ScenarioOptions& options) {
   for (std::uint64_t k = 0; k < n_scans; ++k) {
     const double t = sc.start_time + static_cast<double>(k) * period;
     imuUntil(t);
+    if (drop_scan && drop_scan(t - sc.start_time)) continue;
     lio.addScan(sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, t, k, scan_options));
     collect(lio.process());
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Test support: LidarInertialOdometry on a simulated scenario generated in memory (no bag),
 // with the truth it is compared to.
+#include <functional>
 #include <vector>
 
 #include "liosam/core/config.hpp"
@@ -25,7 +26,9 @@ struct SimRun {
   double maxPositionError() const;
 };
 
-/// Runs the scenario's IMU samples and scans through a fresh odometry, in stamp order.
-SimRun runScenario(const sim::ScenarioOptions& options);
+/// Runs the scenario's IMU samples and scans through a fresh odometry, in stamp order;
+/// scans for which `drop_scan(seconds since the start)` is true are not recorded (outages).
+SimRun runScenario(const sim::ScenarioOptions& options,
+                   const std::function<bool(double)>& drop_scan = {});
 
 }  // namespace liosam::odometry::test

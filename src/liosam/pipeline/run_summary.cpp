@@ -48,7 +48,8 @@ nlohmann::json countersToJson(const odometry::OdometryCounters& c) {
           {"reinitializations", c.reinitializations},
           {"waiting_for_imu", c.waiting_for_imu},
           {"constant_velocity_deskew", c.constant_velocity_deskew},
-          {"imu_gap_scans", c.imu_gap_scans}};
+          {"imu_gap_scans", c.imu_gap_scans},
+          {"map_reseeds", c.map_reseeds}};
 }
 
 nlohmann::json readStatsToJson(const io::ReadStats& s) {
