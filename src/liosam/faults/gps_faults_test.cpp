@@ -83,6 +83,9 @@ GraphOutcome runGraph(const std::string& fault_text, bool gate) {
   params.gps_gate.enable = gate;
   params.gps.min_spacing = 0.5;
   params.gps.correlation_time = 0.0;  // exact fixes: no shared error to discount
+  // The information below is meant as is (the weakest allowed), not as the real odometry's,
+  // whose calibration (GlobalGraphParams::odometry_information_scale) does not apply.
+  params.odometry_information_scale = 1.0;
   graph::GlobalGraph g(params);
   Fault fault = makeFault(fault_text, kStart);
   odometry::Matrix6d information = odometry::Matrix6d::Zero();
