@@ -1,8 +1,11 @@
 // LIO-GPS end to end (paper Table II, LIO-odom vs LIO-GPS): a 30 s simulated drive (about
 // 400 m at up to 15 m/s, GPS sigma 1 m with a 30 s correlated part, one outage) run by
-// `liosam run`'s runBag with GPS off and on. GPS must remove most of the odometry's drift,
-// and none of the good fixes may be rejected by the innovation gate. Cost: about 37 s to
-// simulate and 2 x 7 s to run, on one core.
+// `liosam run`'s runBag with GPS off and on. The odometry drifts 0.2 m there, far less than
+// the GPS noise: GPS must align its frame to the map and must not pull its noise into the
+// trajectory, and none of the good fixes may be rejected by the innovation gate. (With the
+// odometry of before fe5de5d, 2.1 m of drift, this test checked that GPS removed most of it;
+// full-length figures of that kind are in the bench table.) Cost: about 37 s to simulate and
+// 2 x 7 s to run, on one core.
 #include <filesystem>
 #include <string>
 
@@ -42,18 +45,18 @@ class GpsRunTest : public ::testing::Test {
 std::string GpsRunTest::dir_;
 std::string GpsRunTest::bag_;
 
-TEST_F(GpsRunTest, GpsRemovesMostOfTheOdometryDriftOnAShortDrive) {
+TEST_F(GpsRunTest, GpsOnAnAccurateShortDriveAlignsItsFrameAndAddsNoNoise) {
   run("odom", false);
   const nlohmann::json summary = run("gps", true);
   const eval::Result odom = evaluate("odom");
   const eval::Result gps = evaluate("gps");
   const nlohmann::json& counters = summary["graph"]["gps"];
-  // Measured: LIO-odom ATE 0.243 m, end-to-end 2.08 m; LIO-GPS ATE 0.162 m, end-to-end
-  // 1.00 m (the GPS noise: sigma 1 m) with 8 GPS factors, no fix rejected by the gate.
-  ASSERT_GT(odom.end_to_end, 1.5);  // drift for the GPS to remove
-  EXPECT_LT(gps.end_to_end, 0.7 * odom.end_to_end);
-  EXPECT_LT(gps.end_to_end, 1.5);
-  EXPECT_LT(gps.ate_translation.rmse, odom.ate_translation.rmse);
+  // Measured: LIO-odom ATE 0.0621 m, end-to-end 0.199 m; LIO-GPS ATE 0.0623 m, end-to-end
+  // 0.201 m with 6 GPS factors (the frame alignment), no fix rejected by the gate. Before the
+  // graph's calibration (2c6ea85) GPS made campus worse than LIO-odom by 0.45 m end to end.
+  ASSERT_LT(odom.end_to_end, 0.5);  // the case covered: odometry better than the GPS
+  EXPECT_LT(gps.end_to_end, odom.end_to_end + 0.05);
+  EXPECT_LT(gps.ate_translation.rmse, odom.ate_translation.rmse + 0.02);
   EXPECT_GE(counters["added"].get<int>(), 4);
   EXPECT_EQ(counters["rejected_by_reason"]["disagrees with estimate"].get<int>(), 0);
   EXPECT_EQ(counters["pending_alignment"].get<int>(), 0);
