@@ -13,7 +13,7 @@ step bash scripts/install_deps.sh
 step bash scripts/build.sh
 step ctest --test-dir build --output-on-failure -j2 --timeout 900
 # Sanitized (Clang, build-asan/): core, io, output, imu, frontend, registration and odometry,
-# only their libraries and tests, about 830 CPU-s (the whole sanitized build alone is about
+# only their libraries and tests: 700 CPU-s, 423 s in a fresh clone (the whole sanitized build is
 # 2000). Slowest first: imu_test and registration_test take 50 and 40 CPU-s to run.
 step bash scripts/sanitize.sh imu_test registration_test io_test io_fuzz_replay_test \
   frontend_test odometry_test output_test core_test
