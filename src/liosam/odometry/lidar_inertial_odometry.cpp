@@ -265,19 +265,21 @@ void LidarInertialOdometry::finishScan(ScanResult& result, const frontend::Featu
   if (lidar && selector_.isKeyframe(T_wl)) {
     selector_.accept(T_wl);
     addKeyframe(result, features, kKeyframeInformationScale * result.registration.information);
-  } else if (!lidar && result.status == ScanStatus::ImuOnly && enoughFeatures(features) &&
-             selector_.isKeyframe(T_wl) &&
-             (T_wl.translation() - keyframes_.back().T_world_lidar.translation()).norm() >
-                 kReseedDistance) {
+  } else if (result.status == ScanStatus::ImuOnly && enoughFeatures(features) &&
+             selector_.isKeyframe(T_wl)) {
     // A scan with features that found nothing in the map, far from the last keyframe: the
     // map does not reach here (e.g. after a lidar outage at speed). It becomes a keyframe at
     // the IMU's pose, carrying no information, so the next scans register against it.
-    spdlog::warn("t={:.3f}: {:.1f} m from the last keyframe and nothing in the map matched; "
-                 "the map restarts from this scan at the IMU's pose",
-                 result.stamp, (T_wl.translation() - keyframes_.back().T_world_lidar.translation()).norm());
-    ++counters_.map_reseeds;
-    selector_.accept(T_wl);
-    addKeyframe(result, features, Matrix6d::Zero());
+    const double from_keyframe =
+        (T_wl.translation() - keyframes_.back().T_world_lidar.translation()).norm();
+    if (from_keyframe > kReseedDistance) {
+      spdlog::warn("t={:.3f}: {:.1f} m from the last keyframe and nothing in the map matched; "
+                   "the map restarts from this scan at the IMU's pose",
+                   result.stamp, from_keyframe);
+      ++counters_.map_reseeds;
+      selector_.accept(T_wl);
+      addKeyframe(result, features, Matrix6d::Zero());
+    }
   }
   result.timings.map_ms = msSince(t0);
   imu_.pruneBefore(state.t - kImuHistory);
