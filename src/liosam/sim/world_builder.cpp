@@ -167,6 +167,9 @@ World buildWorld(const WorldParams& params, Terrain terrain, const std::vector<P
   auto count = [&](double per_km) { return static_cast<int>(std::lround(per_km * km)); };
   constexpr int kAttempts = 8;
 
+  // One draw per statement, in the order the GCC-built simulator always made them (GCC
+  // evaluates function arguments right to left): argument and operand order is the
+  // compiler's choice, and the world must not depend on the compiler.
   for (int n = count(params.buildings), i = 0; i < n; ++i)
     for (int a = 0; a < kAttempts; ++a) {
       const double hx = rng.uniform(4.0, 20.0), hy = rng.uniform(3.0, 12.0);
@@ -176,8 +179,9 @@ World buildWorld(const WorldParams& params, Terrain terrain, const std::vector<P
       const double yaw = rng.uniform() < 0.5 ? heading + rng.uniform(-0.08, 0.08)
                                              : rng.uniform(0.0, kPi);
       if (!placer.clearOfPath(c, std::hypot(hx, hy), yaw, hx, hy)) continue;
-      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, rng.uniform(4.0, 22.0), 0.0,
-                                  static_cast<float>(rng.uniform(0.3, 0.8))));
+      const auto reflectivity = static_cast<float>(rng.uniform(0.3, 0.8));
+      const double height = rng.uniform(4.0, 22.0);
+      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, height, 0.0, reflectivity));
       break;
     }
   for (int n = count(params.walls), i = 0; i < n; ++i)
@@ -185,10 +189,12 @@ World buildWorld(const WorldParams& params, Terrain terrain, const std::vector<P
       const double hx = rng.uniform(2.5, 15.0), hy = 0.15;
       double heading;
       const Vec2 c = placer.beside(0.5, 0.5 * params.band, &heading);
-      const double yaw = heading + (rng.uniform() < 0.6 ? 0.0 : 0.5 * kPi) + rng.uniform(-0.2, 0.2);
+      const double turn = rng.uniform() < 0.6 ? 0.0 : 0.5 * kPi;
+      const double yaw = heading + turn + rng.uniform(-0.2, 0.2);
       if (!placer.clearOfPath(c, hx, yaw, hx, hy)) continue;
-      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, rng.uniform(0.8, 2.5), 0.0,
-                                  static_cast<float>(rng.uniform(0.4, 0.7))));
+      const auto reflectivity = static_cast<float>(rng.uniform(0.4, 0.7));
+      const double height = rng.uniform(0.8, 2.5);
+      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, height, 0.0, reflectivity));
       break;
     }
   for (int n = count(params.cars), i = 0; i < n; ++i)
@@ -196,10 +202,12 @@ World buildWorld(const WorldParams& params, Terrain terrain, const std::vector<P
       double heading;
       const Vec2 c = placer.beside(1.2, 2.5, &heading);
       const double hx = rng.uniform(2.0, 2.5), hy = rng.uniform(0.85, 1.0);
-      const double yaw = heading + rng.uniform(-0.1, 0.1) + (rng.uniform() < 0.5 ? kPi : 0.0);
+      const double jitter = rng.uniform(-0.1, 0.1);
+      const double yaw = heading + jitter + (rng.uniform() < 0.5 ? kPi : 0.0);
       if (!placer.clearOfPath(c, std::hypot(hx, hy), yaw, hx, hy)) continue;
-      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, rng.uniform(1.1, 1.5), 0.25,
-                                  static_cast<float>(rng.uniform(0.6, 0.95))));
+      const auto reflectivity = static_cast<float>(rng.uniform(0.6, 0.95));
+      const double height = rng.uniform(1.1, 1.5);
+      boxes.push_back(standingBox(terrain, c, yaw, hx, hy, height, 0.25, reflectivity));
       break;
     }
   for (int n = count(params.poles), i = 0; i < n; ++i)
