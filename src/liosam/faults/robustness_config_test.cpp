@@ -75,13 +75,14 @@ TEST(ConfigFaults, NScanSmallerThanTheDataStopsTheRunNamingIt) {
 }
 
 // Wrong by 180 deg about z (the ground still looks level) or about x (the ground is above):
-// both diverge silently today (ATE 5.1 m / 73 m, end-to-end 27 m / 295 m, 45 s / 64 s to run).
-// Wanted: the run stops with a message naming the extrinsic (registration residuals or the
-// gravity direction disagree with the IMU).
+// both diverged silently before the extrinsic check (ATE 5.1 m / 73 m, end-to-end 27 m /
+// 295 m, 45 s / 64 s to run). Now the run stops with one error naming the extrinsic keys,
+// after writing the outputs and the summary of what it processed. Measured: about z, the
+// rotation check at t=4.8 s (2.3 s into the walk, 8 pairs, 31 deg, disagreement 94 %; the
+// right extrinsic: 2.3 %); about x, the ground check at the first scan (normal 160 deg from
+// up; right: 0.4 deg). Cost: < 1 s, and ~3 s for the right extrinsic.
 TEST(ConfigFaults, ExtrinsicWrongBy180DegreesIsDetected) {
-  GTEST_SKIP() << "odometry: no check that registration and IMU agree on the lidar's mount; "
-                  "a 180 deg extrinsic error diverges without a word";
-  for (const Vec3 axis : {Vec3::UnitZ(), Vec3::UnitX()}) {
+  for (const Vec3& axis : {Vec3::UnitZ(), Vec3::UnitX()}) {
     SCOPED_TRACE(axis.transpose());
     Config config = campusConfig();
     config.extrinsic.T_imu_lidar.linear() =
@@ -90,9 +91,23 @@ TEST(ConfigFaults, ExtrinsicWrongBy180DegreesIsDetected) {
       runConfig("extrinsic_180", config);
       ADD_FAILURE() << "the run finished without noticing the extrinsic";
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("extrinsic"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("extrinsicRot / T_imu_lidar"), std::string::npos) << e.what();
     }
+    const std::string dir = caseDir("extrinsic_180");
+    const auto summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+    EXPECT_EQ(summary["extrinsic_check"]["mismatches"], 1);
+    EXPECT_EQ(summary["extrinsic_check"]["verdict"], "disagrees");
+    EXPECT_TRUE(summary.contains("stopped"));
+    EXPECT_EQ(nonFiniteOutput(dir), "");
+    EXPECT_TRUE(std::ifstream(dir + "/trajectory.tum").good());
   }
+}
+
+TEST(ConfigFaults, RightExtrinsicAgreesWithTheData) {
+  const CaseResult r = runConfig("extrinsic_right", campusConfig());
+  EXPECT_EQ(r.summary["extrinsic_check"]["verdict"], "agrees");
+  EXPECT_EQ(r.summary["extrinsic_check"]["mismatches"], 0);
+  EXPECT_FALSE(r.summary.contains("stopped"));
 }
 
 }  // namespace

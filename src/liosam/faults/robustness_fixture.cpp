@@ -89,10 +89,12 @@ const Recording& campus() {
   return r;
 }
 
+std::string caseDir(const std::string& name) { return (dataDir() / "runs" / name).string(); }
+
 CaseResult runCase(const std::string& name, const std::string& bag, const Config& config,
                    const Recording& recording) {
   CaseResult result;
-  result.out_dir = (dataDir() / "runs" / name).string();
+  result.out_dir = caseDir(name);
   fs::remove_all(result.out_dir);
   pipeline::RunOptions options;
   options.bag = bag;

@@ -33,7 +33,9 @@ struct CaseResult {
   RewriteCounts rewrite;  // what the fault did to the bag (runFault only)
 };
 
-/// Runs `bag` with `config` into a fresh output directory named after `name`.
+/// The output directory of the case `name`.
+std::string caseDir(const std::string& name);
+/// Runs `bag` with `config` into a fresh output directory, caseDir(name).
 CaseResult runCase(const std::string& name, const std::string& bag, const Config& config,
                    const Recording& recording);
 /// Rewrites the campus recording with `fault` (liosam inject-fault syntax) and runs it.

@@ -1,10 +1,15 @@
 liosam_module(pipeline
-  SOURCES corrected_trajectory.cpp lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
+  SOURCES corrected_trajectory.cpp extrinsic_check.cpp extrinsic_residuals.cpp ground_plane.cpp lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
   DEPS liosam_io liosam_output liosam_odometry liosam_graph nlohmann_json::nlohmann_json spdlog::spdlog)
 
 # The whole library under one name, for programs built on liosam.
 add_library(liosam INTERFACE)
 target_link_libraries(liosam INTERFACE liosam_pipeline)
+
+# The extrinsic check's parts on synthetic clouds and rotations (< 1 s).
+liosam_test(extrinsic_check_test
+  SOURCES extrinsic_check_test.cpp
+  DEPS liosam_pipeline)
 
 liosam_test(pipeline_test
   SOURCES offline_run_test.cpp

@@ -3,10 +3,15 @@
 #include <chrono>
 #include <utility>
 
+#include <spdlog/spdlog.h>
+
 namespace liosam::pipeline {
 
 LioSamSystem::LioSamSystem(const Config& config)
-    : config_(config), odometry_(config), graph_(config) {}
+    : config_(config),
+      odometry_(config),
+      graph_(config),
+      extrinsic_check_(config.extrinsic.T_imu_lidar, config.source) {}
 
 std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
   std::vector<odometry::ScanResult> results;
@@ -22,6 +27,10 @@ std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
     }
     odometry::ScanResult& result = one.front();
     trajectory_.add(result.stamp, result.T_world_imu_at_stamp, odometry_.keyframes().back());
+    if (auto error = extrinsic_check_.add(result, odometry_.keyframes().back(), odometry_.imu())) {
+      spdlog::error("{}", *error);
+      extrinsic_error_ = std::move(error);
+    }
     const auto start = std::chrono::steady_clock::now();
     if (result.keyframe_id) updateGraph();
     result.timings.graph_ms =
@@ -37,6 +46,7 @@ std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
 void LioSamSystem::updateGraph() {
   if (!graph_.update(odometry_.keyframes())) return;
   odometry_.correctKeyframes(graph_.poses());
+  extrinsic_check_.restart();
   ++corrections_;
 }
 

@@ -8,14 +8,19 @@
 // made a keyframe, the global graph (graph/) takes it with the GPS fixes received so far and
 // looks for loops; when the graph moves keyframes, the odometry is corrected before the next
 // scan. Scans are handed to the odometry one at a time so that a correction always lands
-// between the same two scans, however the stream is chunked.
+// between the same two scans, however the stream is chunked. Every result also goes through
+// the extrinsic check (extrinsic_check.hpp), which logs one error if the data disagree with
+// the configured lidar-IMU rotation.
 #include <deque>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "liosam/core/config.hpp"
 #include "liosam/graph/global_graph.hpp"
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
 #include "liosam/pipeline/corrected_trajectory.hpp"
+#include "liosam/pipeline/extrinsic_check.hpp"
 
 namespace liosam::pipeline {
 
@@ -45,6 +50,9 @@ class LioSamSystem {
   const imu::ImuBuffer& imu() const { return odometry_.imu(); }
   /// How many times the graph moved the keyframes (loop or GPS correction).
   std::size_t corrections() const { return corrections_; }
+  const ExtrinsicCheck& extrinsicCheck() const { return extrinsic_check_; }
+  /// The extrinsic check's error, once the data were found to disagree with the extrinsic.
+  const std::optional<std::string>& extrinsicError() const { return extrinsic_error_; }
 
  private:
   /// The graph takes the new keyframes (and GPS, loops); a correction goes to the odometry.
@@ -56,6 +64,8 @@ class LioSamSystem {
   std::deque<LidarScan> scans_;
   CorrectedTrajectory trajectory_;
   std::size_t corrections_ = 0;
+  ExtrinsicCheck extrinsic_check_;
+  std::optional<std::string> extrinsic_error_;
 };
 
 }  // namespace liosam::pipeline

@@ -1,6 +1,7 @@
 #include "liosam/pipeline/offline_run.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -77,9 +78,10 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     }
     consume(lio.process());
     progress.update(stream_time, progressText(stats, lio));
+    if (lio.extrinsicError()) break;  // what follows would fuse a lidar and an IMU that disagree
   }
   reader.stop();
-  if (!interrupted) consume(lio.process(/*flush=*/true));
+  if (!interrupted && !lio.extrinsicError()) consume(lio.process(/*flush=*/true));
   progress.finish(progressText(stats, lio));
   outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
   outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph(),
@@ -99,7 +101,12 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   summary["input"] = readStatsToJson(bag.stats());
   summary["imu"] = imuStatsToJson(lio.imu());
   summary["graph"] = graphCountersToJson(lio.graphCounters());
+  summary["extrinsic_check"] = extrinsicCheckToJson(lio.extrinsicCheck().stats());
+  if (lio.extrinsicError()) summary["stopped"] = *lio.extrinsicError();
   outputs.writeSummary(summary);
+  if (lio.extrinsicError())
+    throw std::runtime_error(fmt::format("{}; the run stopped, outputs up to there in {}",
+                                         *lio.extrinsicError(), options.out_dir));
   return summary;
 }
 

@@ -20,7 +20,9 @@ struct RunOptions {
 
 /// Runs the bag; returns the run summary (also written to out_dir/summary.json). Stops early,
 /// writing everything computed so far, when `*interrupt` becomes true. Throws io::BagError /
-/// ConfigError / std::runtime_error with a one-line message for unusable input.
+/// ConfigError / std::runtime_error with a one-line message for unusable input, and
+/// std::runtime_error naming the extrinsic when the data disagree with it (after writing
+/// the outputs and the summary of the scans processed until then).
 nlohmann::json runBag(const Config& config, const RunOptions& options,
                       const std::atomic<bool>* interrupt = nullptr);
 

@@ -49,7 +49,8 @@ nlohmann::json countersToJson(const odometry::OdometryCounters& c) {
           {"waiting_for_imu", c.waiting_for_imu},
           {"constant_velocity_deskew", c.constant_velocity_deskew},
           {"imu_gap_scans", c.imu_gap_scans},
-          {"map_reseeds", c.map_reseeds}};
+          {"map_reseeds", c.map_reseeds},
+          {"unconstrained_translation", c.unconstrained_translation}};
 }
 
 nlohmann::json readStatsToJson(const io::ReadStats& s) {
@@ -99,6 +100,21 @@ nlohmann::json graphCountersToJson(const graph::GraphCounters& c) {
             {"added", c.loops.accepted},
             {"rejected", c.loops.rejectedTotal()},
             {"rejected_by_reason", loop_rejected}}}};
+}
+
+nlohmann::json extrinsicCheckToJson(const ExtrinsicCheckStats& s) {
+  const auto test = [](const AgreementTest& t, double signal_scale) {
+    return nlohmann::json{{"verdict", toString(t.verdict)},
+                          {"samples", t.samples},
+                          {"signal", t.signal * signal_scale},
+                          {"disagreement", t.disagreement()}};
+  };
+  // ground_angle_deg -1: the first scan had no plane to take for the ground (JSON has no
+  // "none" that every reader treats alike).
+  return {{"verdict", toString(s.verdict)},
+          {"mismatches", s.verdict == ExtrinsicVerdict::Disagrees ? 1 : 0},
+          {"ground_angle_deg", s.ground_angle_deg.value_or(-1.0)},
+          {"rotation", test(s.rotation, 180.0 / 3.141592653589793)}};  // signal in deg
 }
 
 std::string formatSummary(const nlohmann::json& s) {

@@ -9,6 +9,7 @@
 #include "liosam/imu/imu_buffer.hpp"
 #include "liosam/io/bag_reader.hpp"
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
+#include "liosam/pipeline/extrinsic_check.hpp"
 
 namespace liosam::pipeline {
 
@@ -30,6 +31,7 @@ nlohmann::json countersToJson(const odometry::OdometryCounters& counters);
 nlohmann::json readStatsToJson(const io::ReadStats& stats);
 nlohmann::json imuStatsToJson(const imu::ImuBuffer& buffer);
 nlohmann::json graphCountersToJson(const graph::GraphCounters& counters);
+nlohmann::json extrinsicCheckToJson(const ExtrinsicCheckStats& stats);
 
 /// A few lines for the terminal at the end of a run.
 std::string formatSummary(const nlohmann::json& summary);
