@@ -81,6 +81,9 @@ Scenario makeScenario(const ScenarioOptions& opt) {
   if (!(opt.duration >= 0.0)) throw std::invalid_argument("scenario: duration must be >= 0");
   if (opt.imu_rate < 50.0 || opt.imu_rate > 2000.0)
     throw std::invalid_argument("scenario: imu_rate must be in [50, 2000] Hz");
+  if (!(opt.standstill >= 0.0)) throw std::invalid_argument("scenario: standstill must be >= 0");
+  if (opt.standstill > 0.0) d.static_start = opt.standstill;
+  if (opt.open_field) d.world = WorldParams{d.world.clearance, d.world.band, 0.0, 0.0, 0.0, 0.0, 0.0, {}};
   Scenario sc;
   sc.options = opt;
   sc.description = d.description;

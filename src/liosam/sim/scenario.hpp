@@ -12,7 +12,8 @@
 //   drive     car at 5-15 m/s over hills, figure-eight plus a loop, ~2 km, GPS outages
 //   corridor  UGV through a 150 m featureless corridor (degenerate geometry)
 //
-// Each recording starts with ~2.5 s standing still (IMU initialisation) unless moving_start.
+// Each recording starts with ~2.5 s standing still (IMU initialisation; `standstill` sets
+// another length) unless moving_start.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ struct ScenarioOptions {
   bool six_axis = false;      // IMU without orientation output
   bool omit_ring_time = false;  // clouds without ring/time fields (XYZI)
   bool moving_start = false;  // skip the initial standstill
+  double standstill = 0.0;    // s standing still before the motion; 0 = the scenario's own
+  bool open_field = false;    // the terrain alone: no buildings, walls, poles, trees or cars
   bool noise_free = false;    // exact IMU and lidar (for tests)
   double start_stamp = 1.7e9; // absolute time of the trajectory's local time 0
 };
