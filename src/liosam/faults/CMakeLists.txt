@@ -28,3 +28,9 @@ endif()
 liosam_test(gps_faults_test
   SOURCES gps_faults_test.cpp
   DEPS liosam_faults liosam_graph)
+# Standing still, open field, moving start: the odometry on scenarios simulated in memory
+# (odometry/sim_run.cpp, the odometry tests' support); see each test for its cost.
+liosam_test(robustness_geometry_test
+  SOURCES robustness_geometry_test.cpp ${PROJECT_SOURCE_DIR}/src/liosam/odometry/sim_run.cpp
+  DEPS liosam_odometry liosam_sim
+  TIMEOUT 300)
