@@ -24,7 +24,9 @@ liosam_test(graph_test
     global_graph_test.cpp
     scan_context_test.cpp
     loop_closure_test.cpp
+    loop_verification_test.cpp
     sim_keyframes.cpp
+    ../registration/test_scene.cpp
   DEPS liosam_graph liosam_sim liosam_frontend
   TIMEOUT 120)
 

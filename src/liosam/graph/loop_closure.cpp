@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
 
 #include "liosam/core/so3.hpp"
@@ -13,6 +14,15 @@ namespace {
 Pose imuToLidar(const odometry::Keyframe& kf) { return kf.T_world_imu.inverse() * kf.T_world_lidar; }
 
 double rotationAngle(const Mat3& R) { return so3::log(R).norm(); }
+
+/// Smallest eigenvalue of the translation block of the normal matrix whose eigen
+/// decomposition `d` holds, divided by the number of correspondences.
+double weakestTranslationPerCorrespondence(const registration::Degeneracy& d, int correspondences) {
+  if (correspondences <= 0) return 0.0;
+  const Matrix6d H = d.eigenvectors * d.eigenvalues.asDiagonal() * d.eigenvectors.transpose();
+  const Eigen::SelfAdjointEigenSolver<Mat3> solver(Mat3(H.topLeftCorner<3, 3>()));
+  return solver.eigenvalues()(0) / correspondences;
+}
 
 }  // namespace
 
@@ -34,7 +44,7 @@ const char* toString(LoopRejection reason) {
     case LoopRejection::NotConverged: return "not converged";
     case LoopRejection::Correspondences: return "too few correspondences";
     case LoopRejection::Fitness: return "fitness";
-    case LoopRejection::Degenerate: return "degenerate";
+    case LoopRejection::WeakTranslation: return "translation not measured";
     case LoopRejection::Inconsistent: return "inconsistent from a perturbed guess";
     case LoopRejection::Implausible: return "implausible correction";
     case LoopRejection::Count: break;
@@ -63,6 +73,7 @@ std::string LoopCounters::summary() const {
 LoopDetector::LoopDetector(const LoopClosureParams& params)
     : params_(params), scan_contexts_(params.scan_context_params) {
   params_.map.max_keyframes = 0;
+  params_.matcher.degeneracy_threshold = 0.0;
   params_.map.search_radius = std::max(params_.map.search_radius, params_.coarse_radius);
 }
 
@@ -157,7 +168,9 @@ std::optional<LoopConstraint> LoopDetector::verify(const LoopCandidate& c,
     return reject(LoopRejection::Correspondences);
   }
   if (r.fitness > params_.max_fitness) return reject(LoopRejection::Fitness);
-  if (r.degeneracy.degenerate()) return reject(LoopRejection::Degenerate);
+  if (weakestTranslationPerCorrespondence(r.degeneracy, matched) < params_.min_translation_per_correspondence) {
+    return reject(LoopRejection::WeakTranslation);
+  }
 
   Pose perturbed = c.T_world_lidar_guess;
   perturbed.translation() += params_.perturb_translation * Vec3(0.6, -0.8, 0.0);
@@ -183,9 +196,8 @@ std::optional<LoopConstraint> LoopDetector::verify(const LoopCandidate& c,
   loop.query = c.query;
   const Pose& T_match = poses[static_cast<std::size_t>(c.match)];
   loop.T_match_query = T_match.inverse() * T_world_imu_loop;
-  const Matrix6d keep = Matrix6d::Identity() - r.degeneracy.projector;
-  const Matrix6d information = params_.information_scale * keep.transpose() * r.information * keep;
-  loop.information = clampInformation(relativeInformation(information, T_match, r.T_world_lidar, T_il), params_.bounds);
+  loop.information = clampInformation(
+      relativeInformation(params_.information_scale * r.information, T_match, r.T_world_lidar, T_il), params_.bounds);
   loop.fitness = r.fitness;
   loop.correspondences = matched;
   return loop;

@@ -20,16 +20,27 @@
 //  - fitness (rms point-to-line/plane distance, m) <= max_fitness. LIO-SAM's
 //    historyKeyframeFitnessScore 0.3 is a mean SQUARED ICP distance over all points; our
 //    rms is over matched features only, so max_fitness = fitness_score / 3 = 0.1 m;  (Fitness)
-//  - no degenerate direction in the fine stage (LIO-SAM's eigenvalue test);      (Degenerate)
+//  - every translation measured: the smallest eigenvalue of the translation block of the
+//    fine stage's unweighted normal matrix (registration::Degeneracy, first iteration) per
+//    matched feature >= min_translation_per_correspondence.                      (WeakTranslation)
+//    Along a unit direction v it is the mean squared component of the matched normals along
+//    v: where the geometry has nothing along v it is the tilt of normals fitted to noisy
+//    neighbours (0.002-0.005 along the simulator's corridor), along a real but weak
+//    direction 0.04-0.07 (the park's trail; its loops at the start spot: 0.042-0.067, all
+//    within 0.11 m of ground truth). LIO-SAM's absolute threshold 100 on the same matrix counts
+//    correspondences, not geometry: it flagged 1188 of 1189 park scans and every park loop.
 //  - a second registration from a guess perturbed by (perturb_translation,
 //    perturb_rotation) lands within consistency_translation / consistency_rotation of the
 //    first: the solution is a stable attractor, not a local fit;                (Inconsistent)
 //  - the correction it implies to the query's current estimate is plausible for the path
 //    travelled since the match: translation <= max_correction + correction_per_metre x path,
 //    rotation <= max_rotation + rotation_per_metre x path.                      (Implausible)
+// Both stages solve every direction (no projection of the update): held at the guess along
+// directions below LIO-SAM's threshold, the solve turned the query to absorb the guess's
+// offset instead (park's return to its start: 3.5 m held, rotations 6-23 deg wrong).
 // Factor: T_match_query (IMU frames) and the registration information, scaled by
-// information_scale as the odometry does (residuals of one scan are correlated), degenerate
-// directions removed, propagated with relativeInformation and clamped.
+// information_scale (residuals of one scan are correlated), propagated with
+// relativeInformation and clamped.
 // Runs where the caller calls it (global_graph.hpp: every LoopConfig::frequency seconds of
 // stream time); deterministic.
 #include <array>
@@ -57,6 +68,7 @@ struct LoopClosureParams {
   int min_correspondences = 100;
   double min_inlier_ratio = 0.3;
   double max_fitness = 0.1;     // m (LoopConfig::fitness_score / 3)
+  double min_translation_per_correspondence = 0.01;  // see the header comment
   double perturb_translation = 0.5;  // m
   double perturb_rotation = 0.05;    // rad
   double consistency_translation = 0.05;  // m
@@ -67,7 +79,7 @@ struct LoopClosureParams {
   double rotation_per_metre = 1e-3;        // rad/m (0.06 deg/m: ~20x a good LIO's yaw drift)
   double information_scale = 0.01;
   InformationBounds bounds;
-  registration::MatcherParams matcher;
+  registration::MatcherParams matcher;     // degeneracy_threshold is forced to 0
   registration::LocalMapParams map;        // max_keyframes is forced to 0
 };
 
@@ -76,7 +88,7 @@ LoopClosureParams loopClosureParamsFrom(const Config& config);
 enum class LoopSource { Distance, ScanContext };
 
 enum class LoopRejection {
-  NotConverged, Correspondences, Fitness, Degenerate, Inconsistent, Implausible, Count
+  NotConverged, Correspondences, Fitness, WeakTranslation, Inconsistent, Implausible, Count
 };
 const char* toString(LoopRejection reason);
 
