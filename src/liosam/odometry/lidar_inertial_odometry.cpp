@@ -41,6 +41,12 @@ constexpr double kLidarPointSigma = 0.02;
 /// The keyframe graph's between factors (graph/information.hpp) were calibrated with the
 /// former window weighting, 0.01 x the registration information; they keep it.
 constexpr double kKeyframeInformationScale = 0.01;
+/// Translation information per correspondence (residual units) below which a direction
+/// counts as not measured (registration/degeneracy.hpp: normal-fit noise gives 0.002-0.01).
+constexpr double kWeakTranslationPerCorrespondence = 0.01;
+/// Fully measured scans (10 s at 10 Hz) before a direction is left to the IMU: before the
+/// biases are estimated, the IMU alone drifts (the corridor's start: 0.11 m in 4 s).
+constexpr std::size_t kScansBeforeImuCarries = 100;
 /// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
 constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
@@ -70,6 +76,7 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
       local_map_(registration::localMapParamsFrom(config)),
       matcher_(registration::matcherParamsFrom(config)) {
   matcher_.degeneracy_threshold = 0.0;  // soft handling of degeneracy, see processScan
+  matcher_.weak_translation_per_correspondence = kWeakTranslationPerCorrespondence;
   selector_.distance = config.mapping.keyframe_dist;
   selector_.angle = config.mapping.keyframe_angle;
 }
@@ -171,8 +178,10 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
 
   // 2. Scan-to-map registration from the IMU prediction.
   t0 = Clock::now();
+  registration::MatcherParams matcher = matcher_;
+  matcher.hold_weak_translation = fully_measured_scans_ >= kScansBeforeImuCarries;
   result.registration = registration::registerScan(local_map_, fe.features.edges, fe.features.planes,
-                                                   predicted.pose() * T_il, matcher_);
+                                                   predicted.pose() * T_il, matcher);
   result.timings.registration_ms = msSince(t0);
   const auto& reg = result.registration;
   const int matched = reg.edge_correspondences + reg.plane_correspondences;
@@ -183,12 +192,23 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   // minutes (the simulator's full corridor diverged by a kilometre).
   if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enoughFeatures(fe.features)) {
     const double factor_scale = std::pow(matcher_.point_sigma / kLidarPointSigma, 2);
-    lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * reg.information};
+    if (reg.weak_translation.any() && matcher.hold_weak_translation) {
+      ++counters_.unconstrained_translation;
+      spdlog::debug("t={:.3f}: {} translation direction(s) not measured by the scan; the IMU carries them",
+                    scan.stamp, reg.weak_translation.count);
+      result.lidar_information = registration::marginalizeWeakTranslation(reg.information, reg.weak_translation);
+    } else {
+      result.lidar_information = reg.information;
+    }
+    if (!reg.weak_translation.any()) ++fully_measured_scans_;
+    lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * result.lidar_information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
     // counted. The estimator weighs every direction by the registration's information, so
-    // along weak directions the IMU prediction dominates by itself; projecting the
-    // registration's update away there (LIO-SAM) would turn the prediction into a
-    // pseudo-measurement of itself, which measured worse on the simulator's degenerate starts.
+    // along weak directions the IMU prediction dominates by itself. Only translations that
+    // the scan does not measure at all (registration::findWeakTranslation) are held at the
+    // prediction and marginalized out of the factor, once the IMU is calibrated; the
+    // keyframe keeps the registration's information for the graph, whose between factors
+    // are calibrated on it.
     const registration::Degeneracy weak = registration::analyzeDegeneracy(
         reg.information * (matcher_.point_sigma * matcher_.point_sigma), kDegeneracyThreshold);
     result.degenerate = weak.degenerate();

@@ -53,6 +53,9 @@ struct ScanResult {
   bool degenerate = false;
   std::optional<int> keyframe_id;     // set when the scan became a keyframe
   registration::RegistrationResult registration;
+  /// The registration's information with unmeasured translations marginalized out
+  /// (registration::marginalizeWeakTranslation): what the estimator's lidar factor uses.
+  Matrix6d lidar_information = Matrix6d::Zero();
   frontend::FrontEndStats frontend;
   ScanTimings timings;
 };
@@ -65,6 +68,8 @@ struct OdometryCounters {
   /// Keyframes made from unregistered scans where the map did not reach (after a lidar
   /// outage the platform can be far from every keyframe; without one nothing registers).
   std::size_t map_reseeds = 0;
+  /// Registered scans with at least one translation direction left to the IMU.
+  std::size_t unconstrained_translation = 0;
 };
 
 class LidarInertialOdometry {
@@ -119,6 +124,9 @@ class LidarInertialOdometry {
   std::optional<StampedPose> last_lidar_pose_;
   OdometryCounters counters_;
   bool last_scan_across_gap_ = false;  // warn once per IMU gap
+  /// Registered scans that measured every translation: until there are enough, the biases
+  /// are not known well enough for the IMU to carry a direction alone.
+  std::size_t fully_measured_scans_ = 0;
 };
 
 }  // namespace liosam::odometry

@@ -70,6 +70,7 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
   Associator associator(map, edges_lidar, planes_lidar, params.association);
   Correspondences correspondences;
   Matrix6d keep = Matrix6d::Identity();  // I - P, projector on the constrained directions
+  Matrix6d free = Matrix6d::Identity();  // I minus the held weak translations
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
     Correspondences current = associator.associate(result.T_world_lidar);
     if (current.size() < params.min_correspondences) break;
@@ -79,8 +80,11 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
     if (iteration == 0) {
       result.degeneracy = analyzeDegeneracy(ne.H_unweighted, params.degeneracy_threshold);
       keep -= result.degeneracy.projector;
+      result.weak_translation = findWeakTranslation(ne.H_unweighted, correspondences.size(),
+                                                    params.weak_translation_per_correspondence);
+      if (params.hold_weak_translation) free -= result.weak_translation.projector;
     }
-    const Vector6d step = keep * solveNormalEquations(ne.H, ne.g);
+    const Vector6d step = keep * solveNormalEquations(free * ne.H * free, free * ne.g);
     result.T_world_lidar = applyIncrement(result.T_world_lidar, step);
     result.iterations = iteration + 1;
     if (step.head<3>().norm() < params.translation_tolerance &&

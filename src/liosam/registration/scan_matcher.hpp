@@ -25,6 +25,11 @@ struct MatcherParams {
   double translation_tolerance = 1e-4;  // m
   double rotation_tolerance = 1e-4;     // rad
   double point_sigma = 0.05;  // m, standard deviation of one residual, scales `information`
+  /// findWeakTranslation's threshold at the first iteration (0: no test) and whether the
+  /// solve then holds the guess along those directions (Gauss-Newton restricted to the
+  /// other ones, so the rotations are solved at the guessed translation).
+  double weak_translation_per_correspondence = 0.0;
+  bool hold_weak_translation = false;
 };
 
 MatcherParams matcherParamsFrom(const Config& config);
@@ -47,6 +52,8 @@ struct RegistrationResult {
   /// guess are small everywhere); with LIO-SAM's threshold 100 a direction needs roughly
   /// the constraint of 100 well-aligned unit residual rows.
   Degeneracy degeneracy;
+  /// Translations the scan does not measure (first iteration; see MatcherParams).
+  WeakTranslation weak_translation;
 };
 
 RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lidar,

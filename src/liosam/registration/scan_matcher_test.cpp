@@ -131,6 +131,42 @@ TEST(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
   EXPECT_NEAR(r.T_world_lidar.translation().x(), guess.translation().x(), 0.01);
 }
 
+TEST(CorridorRegistration, WeakTranslationIsTheAxisAndHoldingItKeepsTheGuessThere) {
+  const test_scene::Scene scene = test_scene::corridor();
+  const LocalMap map = test_scene::mapAlong(scene, 0.0, 25);
+  const Pose truth = test_scene::poseAlong(25.4);
+  const test_scene::Features features = test_scene::scan(scene, truth, 5);
+  Pose guess = truth;
+  guess.translation() += Eigen::Vector3d(0.3, 0.1, -0.1);
+  MatcherParams params;
+  params.degeneracy_threshold = 0.0;
+  params.weak_translation_per_correspondence = 0.01;
+  params.hold_weak_translation = true;
+  const RegistrationResult r = registerScan(map, features.edges, features.planes, guess, params);
+  ASSERT_EQ(r.weak_translation.count, 1);
+  EXPECT_GT(r.weak_translation.projector(0, 0), 0.99);  // world x, the corridor's axis
+  const Eigen::Vector3d held = r.weak_translation.projector.col(0).head<3>().normalized();
+  EXPECT_NEAR(held.dot(r.T_world_lidar.translation() - guess.translation()), 0.0, 1e-9);
+  EXPECT_LT(std::abs(r.T_world_lidar.translation().y() - truth.translation().y()), 0.01);
+  EXPECT_LT(std::abs(r.T_world_lidar.translation().z() - truth.translation().z()), 0.01);
+  // The information left for an estimator says nothing along the axis, the rest is kept.
+  const Matrix6d kept = marginalizeWeakTranslation(r.information, r.weak_translation);
+  Vector6d axis = Vector6d::Zero();
+  axis.head<3>() = held;
+  EXPECT_LT((kept * axis).norm(), 1e-9 * r.information.norm());
+  EXPECT_NEAR(kept(2, 2), r.information(2, 2), 0.05 * r.information(2, 2));  // floor: z
+}
+
+TEST_F(StreetRegistration, StreetMeasuresEveryTranslation) {
+  MatcherParams params;
+  params.weak_translation_per_correspondence = 0.01;
+  params.hold_weak_translation = true;
+  const RegistrationResult r = registerScan(*map_, features_->edges, features_->planes,
+                                            test_scene::perturb(truth_, 0.3, 2.0 * kDeg), params);
+  EXPECT_EQ(r.weak_translation.count, 0);
+  EXPECT_LT((r.T_world_lidar.translation() - truth_.translation()).norm(), 0.01);
+}
+
 TEST(ApplyIncrement, IsTranslationPlusRightRotation) {
   Vector6d step;
   step << 0.1, -0.2, 0.3, 0.01, 0.02, -0.03;
