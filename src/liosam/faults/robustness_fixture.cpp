@@ -106,8 +106,17 @@ CaseResult runCase(const std::string& name, const std::string& bag, const Config
   return result;
 }
 
-CaseResult runFault(const std::string& name, const std::string& fault) {
-  const Recording& rec = campus();
+const Recording& rotation() {
+  static const Recording r = [] {
+    sim::ScenarioOptions options;
+    options.name = "rotation";
+    options.duration = 17.0;
+    return simulated("rotation17", options);
+  }();
+  return r;
+}
+
+CaseResult runFault(const std::string& name, const std::string& fault, const Recording& rec) {
   const fs::path bags = dataDir() / "bags";
   fs::create_directories(bags);
   const std::string bag = (bags / (name + ".bag")).string();

@@ -38,8 +38,11 @@ std::string caseDir(const std::string& name);
 /// Runs `bag` with `config` into a fresh output directory, caseDir(name).
 CaseResult runCase(const std::string& name, const std::string& bag, const Config& config,
                    const Recording& recording);
-/// Rewrites the campus recording with `fault` (liosam inject-fault syntax) and runs it.
-CaseResult runFault(const std::string& name, const std::string& fault);
+/// The rotation recording: 17 s of a handheld turned at up to ~200 deg/s (14.5 s of it).
+const Recording& rotation();
+
+/// Rewrites `recording` with `fault` (liosam inject-fault syntax) and runs it.
+CaseResult runFault(const std::string& name, const std::string& fault, const Recording& recording = campus());
 
 /// Empty when every text output of `dir` is free of nan/inf and every PCD point is finite;
 /// otherwise names the first offending file and line.

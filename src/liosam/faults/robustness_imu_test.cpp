@@ -103,5 +103,23 @@ TEST(ImuFaults, SaturatedGyroIsUsedAsMeasured) {
   EXPECT_LT(r.error.end_to_end, 0.4);
 }
 
+// The rotation scenario turns at up to ~200 deg/s: clipped at 100 deg/s (1437 samples in
+// 17 s), the clipped samples are counted (1377: a run of 3 identical values is needed to
+// tell) and the extrinsic check leaves them out (with them its disagreement rose from 0.015
+// to 0.123; without, 0.038: a harder clip would have reported a wrong extrinsic). Measured: ATE 0.037 m, rotation 1.8 deg (max 4.3),
+// end-to-end 0.10 m (fault-free 0.009 m, 0.52 deg, 0.031 m). Cost: ~4 s, and ~10 s to
+// simulate the recording once.
+TEST(ImuFaults, GyroClippedAt100DegPerSecondIsCountedAndBounded) {
+  const CaseResult r = runFault("gyro_saturation_100", "gyro-saturation:limit=100", rotation());
+  expectFinishedAndFinite(r);
+  EXPECT_GT(r.rewrite.affected, 1300u);
+  EXPECT_GT(r.summary["imu"]["saturated"].get<std::size_t>(), r.rewrite.affected * 9 / 10);
+  EXPECT_EQ(r.summary["extrinsic_check"]["verdict"], "agrees");
+  EXPECT_EQ(r.summary["odometry"]["reinitializations"], 0);
+  EXPECT_LT(r.error.ate_translation.rmse, 0.08);
+  EXPECT_LT(r.error.ate_rotation.rmse, 4.0);
+  EXPECT_LT(r.error.end_to_end, 0.2);
+}
+
 }  // namespace
 }  // namespace liosam::faults::test

@@ -62,6 +62,7 @@ std::optional<std::string> ExtrinsicCheck::add(const odometry::ScanResult& resul
   if (result.status == odometry::ScanStatus::Initialized) {
     // The first keyframe is the map's origin: the IMU's pose through the extrinsic.
     rotation_anchor_ = StampedPose{result.state.t, newest_keyframe.T_world_lidar};
+    anchor_saturated_ = imu.stats().saturated;
     return checkGround(result, newest_keyframe);
   }
   if (result.status != odometry::ScanStatus::Tracked) {
@@ -88,8 +89,11 @@ std::optional<std::string> ExtrinsicCheck::checkGround(const odometry::ScanResul
 
 std::optional<std::string> ExtrinsicCheck::checkRotation(const StampedPose& lidar, const imu::ImuBuffer& imu) {
   if (stats_.rotation.verdict != ExtrinsicVerdict::NotJudged) return std::nullopt;
-  if (!rotation_anchor_ || lidar.t - rotation_anchor_->t > kMaxSpan) {
+  // A clipped gyro (ImuBuffer counts saturated samples) does not measure the rotation.
+  const std::size_t saturated = imu.stats().saturated;
+  if (!rotation_anchor_ || lidar.t - rotation_anchor_->t > kMaxSpan || saturated != anchor_saturated_) {
     rotation_anchor_ = lidar;
+    anchor_saturated_ = saturated;
     return std::nullopt;
   }
   const Quat lidar_delta(rotation_anchor_->pose.linear().transpose() * lidar.pose.linear());

@@ -8,7 +8,8 @@
 //    carried into the lidar frame by the extrinsic. Wrong by 180 deg about a horizontal
 //    axis, the ground appears above the lidar (normal ~180 deg from up).
 //  - rotation: between registered scans, the lidar's rotation from the registration must
-//    equal the gyro's carried into the lidar frame. Wrong by 180 deg about the vertical
+//    equal the gyro's carried into the lidar frame (pairs with clipped gyro samples are
+//    left out). Wrong by 180 deg about the vertical
 //    (which leaves the ground below), the roll and pitch parts come out reversed. A
 //    platform that only yaws (a vehicle on a gentle trail) has none to reverse: the check
 //    stays "not judged" or, fed pure yaw, agrees; such an error is not caught.
@@ -85,6 +86,7 @@ class ExtrinsicCheck {
   ExtrinsicCheckParams params_;
   ExtrinsicCheckStats stats_;
   std::optional<StampedPose> rotation_anchor_;  // T_world_lidar of a registered scan
+  std::size_t anchor_saturated_ = 0;            // the IMU's saturated samples at the anchor
 };
 
 }  // namespace liosam::pipeline
