@@ -63,6 +63,11 @@ while kill -0 "$pid" 2>/dev/null; do
   [ -n "$stamp" ] && echo "$stamp $rss" >>"$samples"
   sleep "$interval"
 done
-wait "$pid"
+# An interrupted run (kill -TERM, exit 130) still writes its outputs: the table covers the
+# part it processed.
+status=0
+wait "$pid" || status=$?
+[ "$status" -eq 0 ] || [ "$status" -eq 130 ] || exit "$status"
+[ "$status" -eq 0 ] || echo "run interrupted: the table covers the bag time processed"
 python3 bench/rss_table.py "$samples" "$out/keyframes.tum" "$(head -n 1 "$sim/groundtruth.tum" | cut -d' ' -f1)" \
   "$out/summary.json"
