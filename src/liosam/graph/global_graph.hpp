@@ -43,21 +43,22 @@ struct GlobalGraphParams {
   bool loop_enable = true;
   PoseGraphParams graph;
   InformationBounds odometry_bounds;
-  /// The odometry factors' information is the keyframe's (odometry::kLidarInformationScale x
-  /// registration information) seen through the relative pose and clamped, then multiplied by
-  /// this (sigmas x 0.25). Calibrated on LIO-odom runs of the simulator's full scenarios:
-  /// keyframe pairs N apart, rms relative position error against ground truth divided by the
-  /// rms sigma the unscaled factors predict for the chain between them (N = 50 / 200 / 500+):
-  ///   drive 0.40 / 0.32 / 0.27, walking (120 s) 0.33 / 0.27 / -, campus 0.22 / 0.13 / 0.09,
-  ///   park up to 2100 s (before its odometry failure) median 0.18 / 0.13 / 0.14 (rms 2.0 /
-  ///   0.65 / 0.16: a heavy tail of registration jumps, not drift);
-  /// rotation 0.07-0.25 everywhere. Unscaled, the factors predicted 3-10x the real drift and
-  /// noisy GPS fixes outweighed a better odometry (full campus LIO-GPS end-to-end 1.83 m,
-  /// LIO-odom 0.54 m). 0.25 is about the median of the scenarios' ratios at 50-200 keyframes
-  /// (drive's 0.4 is then 1.3-1.6x overconfident, campus 1.1-2x conservative). Full-length
-  /// LIO-GPS, with the tilt factors, scale 6.25 -> 16: drive ATE 0.376 -> 0.252 m, end-to-end
-  /// 0.98 -> 0.57 m; campus ATE 0.431 -> 0.276 m, end-to-end 1.49 -> 0.99 m.
-  double odometry_information_scale = 16.0;
+  /// The odometry factors' information is the keyframe's (odometry::kKeyframeInformationScale
+  /// 0.01 x registration information) seen through the relative pose and clamped, then
+  /// multiplied by this (sigmas x 0.082). Calibrated on full-length LIO-odom runs of the
+  /// simulator (odometry of fe5de5d): keyframe pairs N apart, rms relative position error
+  /// against ground truth divided by the rms sigma the unscaled factors predict for the chain
+  /// between them (N = 50 / 200 / 500; medians of the per-pair ratios in brackets):
+  ///   park 0.110 / 0.080 / 0.070 (0.094 / 0.069 / 0.058), campus 0.061 / 0.038 / 0.033
+  ///   (0.050 / 0.033 / 0.030), drive 0.150 / 0.097 / 0.097 (0.070 / 0.055 / 0.038: a heavy
+  ///   tail, its degenerate bridge); rotation 0.025-0.13. 1 / 0.08^2 = 156, 0.08 being the
+  ///   median of the nine rms ratios (park then 1.4x overconfident at 50 keyframes, campus
+  ///   1.3-2.4x conservative). The former 16 (calibrated on an odometry that drifted 2-4x more)
+  ///   predicted ~3.5x the real drift: GPS fixes (sigma 1 m) were let in and pulled an odometry
+  ///   better than them. Full-length LIO-GPS, 16 -> 150: campus ATE 0.276 -> 0.079 m,
+  ///   end-to-end 0.989 -> 0.279 m (= LIO-odom); drive ATE 0.252 -> 0.324 m, end-to-end
+  ///   0.574 -> 0.877 m (= LIO-odom: its drift stays below the GPS noise).
+  double odometry_information_scale = 150.0;
   /// rad, sigma of each keyframe's tilt factor (tilt_factor.hpp): the largest rms tilt error
   /// of LIO-odom keyframes against ground truth on the simulator's full scenarios (campus
   /// 0.16 deg, drive 0.15, park 0.45 with its odometry failure, 0.21 before it): 0.46 deg.

@@ -23,7 +23,7 @@
 // the minimum sigmas, none less certain than max_sigma_factor times them. So degenerate
 // scans (zero information along a direction) still give a usable, weak factor. The global
 // graph then scales the clamped odometry information by its calibration
-// (GlobalGraphParams::odometry_information_scale), so there the bounds are 0.25x these sigmas.
+// (GlobalGraphParams::odometry_information_scale), so there the bounds are 0.082x these sigmas.
 #include <Eigen/Core>
 
 #include "liosam/core/types.hpp"

@@ -163,14 +163,16 @@ std::optional<LoopConstraint> LoopDetector::verify(const LoopCandidate& c,
   const registration::RegistrationResult r = registerTwoStage(map, q, c.T_world_lidar_guess);
   const int matched = r.edge_correspondences + r.plane_correspondences;
   const double features = static_cast<double>(q.edges.size() + q.planes.size());
+  // First: a direction the geometry does not measure is the cause of whatever else fails.
+  if (r.iterations > 0 &&
+      weakestTranslationPerCorrespondence(r.degeneracy, matched) < params_.min_translation_per_correspondence) {
+    return reject(LoopRejection::WeakTranslation);
+  }
   if (!r.converged) return reject(LoopRejection::NotConverged);
   if (matched < params_.min_correspondences || matched < params_.min_inlier_ratio * features) {
     return reject(LoopRejection::Correspondences);
   }
   if (r.fitness > params_.max_fitness) return reject(LoopRejection::Fitness);
-  if (weakestTranslationPerCorrespondence(r.degeneracy, matched) < params_.min_translation_per_correspondence) {
-    return reject(LoopRejection::WeakTranslation);
-  }
 
   Pose perturbed = c.T_world_lidar_guess;
   perturbed.translation() += params_.perturb_translation * Vec3(0.6, -0.8, 0.0);

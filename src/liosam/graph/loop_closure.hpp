@@ -20,9 +20,10 @@
 //  - fitness (rms point-to-line/plane distance, m) <= max_fitness. LIO-SAM's
 //    historyKeyframeFitnessScore 0.3 is a mean SQUARED ICP distance over all points; our
 //    rms is over matched features only, so max_fitness = fitness_score / 3 = 0.1 m;  (Fitness)
-//  - every translation measured: the smallest eigenvalue of the translation block of the
-//    fine stage's unweighted normal matrix (registration::Degeneracy, first iteration) per
-//    matched feature >= min_translation_per_correspondence.                      (WeakTranslation)
+//  - first (the cause of whatever else fails), every translation measured: the smallest
+//    eigenvalue of the translation block of the fine stage's unweighted normal matrix
+//    (registration::Degeneracy, first iteration) per matched feature
+//    >= min_translation_per_correspondence.                                      (WeakTranslation)
 //    Along a unit direction v it is the mean squared component of the matched normals along
 //    v: where the geometry has nothing along v it is the tilt of normals fitted to noisy
 //    neighbours (0.002-0.005 along the simulator's corridor), along a real but weak
@@ -77,7 +78,12 @@ struct LoopClosureParams {
   double correction_per_metre = 0.05;      // (5 % of the path: ~20x a good LIO's drift)
   double max_rotation = 0.05;              // rad
   double rotation_per_metre = 1e-3;        // rad/m (0.06 deg/m: ~20x a good LIO's yaw drift)
-  double information_scale = 0.01;
+  /// Of the registration information (MatcherParams::point_sigma 5 cm). Calibrated on the 22
+  /// loops of full-length LIO-SAM park, campus and drive, all right: at 0.01 their errors
+  /// against ground truth had a mean Mahalanobis^2 (6 dof, expected 6) of 0.4 / 1.0 / 0.9, the
+  /// translation errors 0.38 / 0.28 / 0.24 x the predicted sigma (pooled 0.35: x8.3 in
+  /// information; 6 / 0.8 = 7.5 from Mahalanobis): x8.
+  double information_scale = 0.08;
   InformationBounds bounds;
   registration::MatcherParams matcher;     // degeneracy_threshold is forced to 0
   registration::LocalMapParams map;        // max_keyframes is forced to 0
