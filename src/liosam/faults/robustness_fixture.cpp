@@ -79,13 +79,20 @@ Recording simulated(const std::string& key, const sim::ScenarioOptions& options)
   return r;
 }
 
+namespace {
+
+/// The first `seconds` of a scenario, cached under "<name><seconds>".
+Recording scenarioStart(const std::string& name, int seconds) {
+  sim::ScenarioOptions options;
+  options.name = name;
+  options.duration = seconds;
+  return simulated(name + std::to_string(seconds), options);
+}
+
+}  // namespace
+
 const Recording& campus() {
-  static const Recording r = [] {
-    sim::ScenarioOptions options;
-    options.name = "campus";
-    options.duration = 25.0;
-    return simulated("campus25", options);
-  }();
+  static const Recording r = scenarioStart("campus", 25);
   return r;
 }
 
@@ -107,12 +114,7 @@ CaseResult runCase(const std::string& name, const std::string& bag, const Config
 }
 
 const Recording& rotation() {
-  static const Recording r = [] {
-    sim::ScenarioOptions options;
-    options.name = "rotation";
-    options.duration = 17.0;
-    return simulated("rotation17", options);
-  }();
+  static const Recording r = scenarioStart("rotation", 17);
   return r;
 }
 

@@ -112,13 +112,22 @@ TEST_F(StreetRegistration, LoopClosureMapFromGivenKeyframes) {
   EXPECT_LT(rotationError(r.T_world_lidar, revisit), 0.05 * kDeg);
 }
 
-TEST(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
+/// A scan inside the corridor scene, 25 keyframes of map behind it, and a guess off by
+/// (0.3, 0.1, -0.1) m.
+class CorridorRegistration : public ::testing::Test {
+ protected:
   const test_scene::Scene scene = test_scene::corridor();
   const LocalMap map = test_scene::mapAlong(scene, 0.0, 25);
   const Pose truth = test_scene::poseAlong(25.4);
   const test_scene::Features features = test_scene::scan(scene, truth, 5);
-  Pose guess = truth;
-  guess.translation() += Eigen::Vector3d(0.3, 0.1, -0.1);
+  const Pose guess = [this] {
+    Pose g = truth;
+    g.translation() += Eigen::Vector3d(0.3, 0.1, -0.1);
+    return g;
+  }();
+};
+
+TEST_F(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
   const RegistrationResult r = registerScan(map, features.edges, features.planes, guess);
   ASSERT_EQ(r.degeneracy.count, 1);
   const Vector6d axis = r.degeneracy.eigenvectors.col(0);
@@ -131,13 +140,7 @@ TEST(CorridorRegistration, FlagsTheAxisAndKeepsTheGuessAlongIt) {
   EXPECT_NEAR(r.T_world_lidar.translation().x(), guess.translation().x(), 0.01);
 }
 
-TEST(CorridorRegistration, WeakTranslationIsTheAxisAndHoldingItKeepsTheGuessThere) {
-  const test_scene::Scene scene = test_scene::corridor();
-  const LocalMap map = test_scene::mapAlong(scene, 0.0, 25);
-  const Pose truth = test_scene::poseAlong(25.4);
-  const test_scene::Features features = test_scene::scan(scene, truth, 5);
-  Pose guess = truth;
-  guess.translation() += Eigen::Vector3d(0.3, 0.1, -0.1);
+TEST_F(CorridorRegistration, WeakTranslationIsTheAxisAndHoldingItKeepsTheGuessThere) {
   MatcherParams params;
   params.degeneracy_threshold = 0.0;
   params.weak_translation_per_correspondence = 0.01;
