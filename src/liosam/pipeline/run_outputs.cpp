@@ -2,16 +2,16 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <unordered_map>
 #include <utility>
 
 #include <fmt/format.h>
+#include <tbb/parallel_invoke.h>
 
 #include "liosam/output/g2o_file.hpp"
 #include "liosam/output/json_file.hpp"
 #include "liosam/output/pcd_file.hpp"
 #include "liosam/registration/point_cloud.hpp"
-#include "liosam/registration/voxel_key.hpp"
+#include "liosam/registration/voxel_hash_table.hpp"
 
 namespace liosam::pipeline {
 namespace {
@@ -41,14 +41,15 @@ class WorldMap {
         continue;
       }
       const Eigen::Vector3d q = p.cast<double>();
-      const auto voxel = index_of_.try_emplace(
-          registration::voxelKeyOf(q.x(), q.y(), q.z(), inverse_leaf_), sums_.size());
-      if (voxel.second) {
+      const auto next = static_cast<std::int32_t>(sums_.size());
+      const auto voxel = static_cast<std::size_t>(
+          index_of_.emplace(registration::voxelKeyOf(q.x(), q.y(), q.z(), inverse_leaf_), next));
+      if (voxel == sums_.size()) {
         sums_.push_back(Eigen::Vector3d::Zero());
         counts_.push_back(0);
       }
-      sums_[voxel.first->second] += q;
-      ++counts_[voxel.first->second];
+      sums_[voxel] += q;
+      ++counts_[voxel];
     }
   }
 
@@ -66,7 +67,7 @@ class WorldMap {
 
  private:
   double leaf_, inverse_leaf_;
-  std::unordered_map<registration::VoxelKey, std::size_t, registration::VoxelKeyHash> index_of_;
+  registration::VoxelHashTable index_of_;
   std::vector<Eigen::Vector3d> sums_;
   std::vector<std::uint32_t> counts_;
   std::vector<MapPoint> kept_;
@@ -121,9 +122,16 @@ void RunOutputs::writeMaps(const std::vector<odometry::Keyframe>& keyframes,
   writeTrajectory(dir_ + "/keyframes.tum", stamped, TrajectoryFormat::Tum);
   writeG2o(dir_ + "/graph.g2o", graph);
   using K = odometry::Keyframe;
-  writePcd(dir_ + "/map_edges.pcd", worldMap(keyframes, poses, &K::edges, map_leaf, T_imu_lidar_));
-  writePcd(dir_ + "/map_planes.pcd", worldMap(keyframes, poses, &K::planes, map_leaf, T_imu_lidar_));
-  writePcd(dir_ + "/map_cloud.pcd", worldMap(keyframes, poses, &K::cloud, map_leaf, T_imu_lidar_));
+  const auto write = [&](const char* name, frontend::PointCloud K::*cloud) {
+    writePcd(dir_ + name, worldMap(keyframes, poses, cloud, map_leaf, T_imu_lidar_));
+  };
+  // Three independent maps: the full cloud (most points) on one core, edges and planes on
+  // the other.
+  tbb::parallel_invoke([&] { write("/map_cloud.pcd", &K::cloud); },
+                       [&] {
+                         write("/map_edges.pcd", &K::edges);
+                         write("/map_planes.pcd", &K::planes);
+                       });
 }
 
 void RunOutputs::writeSummary(const nlohmann::json& summary) {

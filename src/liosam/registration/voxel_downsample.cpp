@@ -1,9 +1,8 @@
 #include "liosam/registration/voxel_downsample.hpp"
 
 #include <cstdint>
-#include <unordered_map>
 
-#include "liosam/registration/voxel_key.hpp"
+#include "liosam/registration/voxel_hash_table.hpp"
 
 namespace liosam::registration {
 
@@ -14,15 +13,15 @@ template <typename Points, typename Position>
 std::vector<std::uint32_t> voxelIndices(const Points& points, double leaf, Position position,
                                         std::size_t* voxel_count) {
   const double inverse_leaf = 1.0 / leaf;
-  std::unordered_map<VoxelKey, std::uint32_t, VoxelKeyHash> index_of;
+  VoxelHashTable index_of;
   index_of.reserve(points.size());
   std::vector<std::uint32_t> indices;
   indices.reserve(points.size());
   for (const auto& point : points) {
     const Eigen::Vector3d p = position(point);
     const VoxelKey key = voxelKeyOf(p.x(), p.y(), p.z(), inverse_leaf);
-    const auto next = static_cast<std::uint32_t>(index_of.size());
-    indices.push_back(index_of.try_emplace(key, next).first->second);
+    const auto next = static_cast<std::int32_t>(index_of.size());
+    indices.push_back(static_cast<std::uint32_t>(index_of.emplace(key, next)));
   }
   *voxel_count = index_of.size();
   return indices;

@@ -33,6 +33,22 @@ class VoxelHashTable {
     slots_[i] = {key, value};
   }
 
+  /// The value of `key`, after inserting `value` for it if it was absent.
+  std::int32_t emplace(const VoxelKey& key, std::int32_t value) {
+    if (2 * (size_ + 1) > slots_.size()) grow();
+    std::size_t i = home(key);
+    while (slots_[i].value != kAbsent && slots_[i].key != key) i = (i + 1) & mask_;
+    if (slots_[i].value != kAbsent) return slots_[i].value;
+    ++size_;
+    slots_[i] = {key, value};
+    return value;
+  }
+
+  /// Makes room for `count` keys without growing again.
+  void reserve(std::size_t count) {
+    while (2 * count > slots_.size()) grow();
+  }
+
   /// Removes `key` if present.
   void erase(const VoxelKey& key) {
     if (slots_.empty()) return;
