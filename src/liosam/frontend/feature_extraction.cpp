@@ -7,16 +7,16 @@
 
 namespace liosam::frontend {
 
-FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& points,
-                               const FeatureConfig& config, const SmoothnessParams& smoothness,
-                               const SectorParams& sectors) {
+RingFeatureChoice chooseRingFeatures(const ProjectedScan& scan, const FeatureConfig& config,
+                                     const SmoothnessParams& smoothness,
+                                     const SectorParams& sectors) {
   const std::vector<float> curvature = ringCurvature(scan, smoothness);
   const std::vector<std::uint8_t> unreliable = unreliablePoints(scan, smoothness);
   const std::vector<std::uint8_t> grazing = grazingPoints(scan, smoothness);
   std::vector<std::uint8_t> picked = unreliable;
   std::vector<std::uint8_t> is_edge(scan.points.size(), 0);
   const int w = smoothness.half_window;
-  FeatureSet features;
+  RingFeatureChoice features;
   features.unreliable = static_cast<std::size_t>(std::count(unreliable.begin(), unreliable.end(), 1));
 
   // Marks up to w points on one side of a picked edge, stopping at a column gap.
@@ -34,8 +34,7 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
     }
   };
 
-  PointCloud plane_candidates;
-  plane_candidates.reserve(scan.points.size());
+  features.plane_candidates.reserve(scan.points.size());
   std::vector<int> order;
   for (int r = 0; r < scan.rows; ++r) {
     const Ring ring{scan.row_begin[r], scan.row_begin[r + 1]};
@@ -61,21 +60,39 @@ FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& poin
         ++edges;
         is_edge[i] = 1;
         picked[i] = 1;
-        features.edges.push_back(points[i]);
+        features.edges.push_back(i);
         suppress(ring, i, +1);
         suppress(ring, i, -1);
       }
       for (int i = sp; i < ep; ++i) {
         if (!is_edge[i] && !unreliable[i] && curvature[i] >= 0.f &&
             curvature[i] < config.surf_threshold) {
-          plane_candidates.push_back(points[i]);
+          features.plane_candidates.push_back(i);
         }
       }
     }
   }
+  return features;
+}
+
+FeatureSet gatherRingFeatures(const RingFeatureChoice& choice, const PointCloud& points,
+                              const FeatureConfig& config) {
+  FeatureSet features;
+  features.unreliable = choice.unreliable;
+  features.edges.reserve(choice.edges.size());
+  for (int i : choice.edges) features.edges.push_back(points[i]);
+  PointCloud plane_candidates;
+  plane_candidates.reserve(choice.plane_candidates.size());
+  for (int i : choice.plane_candidates) plane_candidates.push_back(points[i]);
   features.plane_candidates = plane_candidates.size();
   features.planes = voxelDownsample(plane_candidates, config.odometry_surf_leaf);
   return features;
+}
+
+FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& points,
+                               const FeatureConfig& config, const SmoothnessParams& smoothness,
+                               const SectorParams& sectors) {
+  return gatherRingFeatures(chooseRingFeatures(scan, config, smoothness, sectors), points, config);
 }
 
 }  // namespace liosam::frontend

@@ -8,6 +8,8 @@
 // smoothness window and smoothness below surf_threshold is a planar point (grazing ones
 // included: their noise lies mostly within the plane); the planar points are
 // voxel-downsampled with leaf odometry_surf_leaf.
+#include <vector>
+
 #include "liosam/core/config.hpp"
 #include "liosam/frontend/point_cloud.hpp"
 #include "liosam/frontend/projection.hpp"
@@ -28,7 +30,25 @@ struct FeatureSet {
   std::size_t plane_candidates = 0;  // planar points before downsampling
 };
 
-/// `points` holds the coordinates to output for scan.points (same order), e.g. de-skewed.
+/// Which points of a ProjectedScan are features: indices into scan.points, in output order.
+/// It depends only on the scan's ranges and columns, not on the motion, so it can be chosen
+/// before the scan is de-skewed.
+struct RingFeatureChoice {
+  std::vector<int> edges;
+  std::vector<int> plane_candidates;
+  std::size_t unreliable = 0;
+};
+
+RingFeatureChoice chooseRingFeatures(const ProjectedScan& scan, const FeatureConfig& config,
+                                     const SmoothnessParams& smoothness = {},
+                                     const SectorParams& sectors = {});
+
+/// The chosen features at `points` (coordinates for scan.points, same order, e.g.
+/// de-skewed); plane candidates downsampled with config.odometry_surf_leaf.
+FeatureSet gatherRingFeatures(const RingFeatureChoice& choice, const PointCloud& points,
+                              const FeatureConfig& config);
+
+/// chooseRingFeatures, then gatherRingFeatures.
 FeatureSet extractRingFeatures(const ProjectedScan& scan, const PointCloud& points,
                                const FeatureConfig& config, const SmoothnessParams& smoothness = {},
                                const SectorParams& sectors = {});

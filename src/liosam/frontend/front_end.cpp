@@ -8,9 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "liosam/frontend/feature_extraction.hpp"
 #include "liosam/frontend/neighbourhood_features.hpp"
-#include "liosam/frontend/projection.hpp"
 #include "liosam/frontend/ring_time_inference.hpp"
 
 namespace liosam::frontend {
@@ -26,7 +24,7 @@ constexpr int kMaxRings = 1024;
 constexpr double kMaxShareBeyondNScan = 0.01;
 constexpr int kMaxColumns = 65536;
 
-void checkInputs(const LidarConfig& lidar, const Pose& T_imu_lidar, double stamp) {
+void checkLidarConfig(const LidarConfig& lidar, double stamp) {
   const auto fail = [&](const std::string& what) {
     throw std::invalid_argument("front end, scan at t=" + std::to_string(stamp) + ": " + what);
   };
@@ -39,7 +37,14 @@ void checkInputs(const LidarConfig& lidar, const Pose& T_imu_lidar, double stamp
   if (!(lidar.min_range >= 0.0 && lidar.max_range > lidar.min_range)) {
     fail("need 0 <= lidarMinRange < lidarMaxRange");
   }
-  if (!T_imu_lidar.matrix().allFinite()) fail("the IMU-lidar extrinsic is not finite");
+}
+
+double sweepEnd(const LidarScan& scan, double scan_period) {
+  if (!scan.has_time) return scan.stamp + scan_period;
+  double last = 0.0;
+  for (const auto& p : scan.points)
+    if (std::isfinite(p.time) && p.time > last && p.time < 2.0 * scan_period) last = p.time;
+  return scan.stamp + last;
 }
 
 std::vector<ProjectedPoint> pointsInRange(const std::vector<LidarPoint>& points,
@@ -81,13 +86,14 @@ std::optional<ScanMotion> chooseMotion(const Trajectory& imu_poses, const Pose& 
 
 }  // namespace
 
-FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
-                           const Pose& T_imu_lidar, const Config& config,
-                           const std::optional<ConstantVelocity>& fallback) {
+PreparedScan prepareScan(const LidarScan& scan, const Config& config) {
   const LidarConfig& lidar = config.lidar;
-  checkInputs(lidar, T_imu_lidar, scan.stamp);
-  FrontEndResult result;
-  FrontEndStats& stats = result.stats;
+  checkLidarConfig(lidar, scan.stamp);
+  const auto prepare_start = Clock::now();
+  PreparedScan prepared;
+  prepared.stamp = scan.stamp;
+  prepared.sweep_end = sweepEnd(scan, lidar.scan_period);
+  FrontEndStats& stats = prepared.stats;
   stats.input_points = scan.points.size();
 
   // Inference writes into a copy; complete clouds are used in place.
@@ -116,7 +122,7 @@ FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
   stats.inference_ms = msSince(start);
 
   start = Clock::now();
-  ProjectedScan projected;
+  ProjectedScan& projected = prepared.projected;
   if (stats.ring_free_features) {
     projected.points = pointsInRange(points, lidar, &stats);
   } else {
@@ -137,40 +143,70 @@ FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
   }
   stats.kept_points = projected.points.size();
   stats.projection_ms = msSince(start);
-  result.scan_start_time = result.scan_end_time = scan.stamp;
-  if (projected.points.empty()) return result;
 
-  start = Clock::now();
+  // Ring features are chosen from ranges and columns alone; neighbourhood features need the
+  // de-skewed cloud (completeScan).
+  if (!stats.ring_free_features && !projected.points.empty()) {
+    start = Clock::now();
+    prepared.ring_features = chooseRingFeatures(projected, config.features);
+    stats.features_ms = msSince(start);
+  }
+  prepared.prepare_ms = msSince(prepare_start);
+  return prepared;
+}
+
+FrontEndResult completeScan(const PreparedScan& prepared, const Trajectory& imu_poses,
+                            const Pose& T_imu_lidar, const Config& config,
+                            const std::optional<ConstantVelocity>& fallback) {
+  if (!T_imu_lidar.matrix().allFinite()) {
+    throw std::invalid_argument("front end, scan at t=" + std::to_string(prepared.stamp) +
+                                ": the IMU-lidar extrinsic is not finite");
+  }
+  FrontEndResult result;
+  FrontEndStats& stats = result.stats;
+  stats = prepared.stats;
+  const double stamp = prepared.stamp;
+  const std::vector<ProjectedPoint>& points = prepared.projected.points;
+  result.scan_start_time = result.scan_end_time = stamp;
+  if (points.empty()) return result;
+
+  auto start = Clock::now();
   const auto [first, last] = std::minmax_element(
-      projected.points.begin(), projected.points.end(),
+      points.begin(), points.end(),
       [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.time < b.time; });
   const double t_first = first->time;
   const double t_last = last->time;
-  result.scan_start_time = scan.stamp + t_first;
-  result.scan_end_time = scan.stamp + t_last;
+  result.scan_start_time = stamp + t_first;
+  result.scan_end_time = stamp + t_last;
   const std::optional<ScanMotion> motion =
-      chooseMotion(imu_poses, T_imu_lidar, fallback, scan.stamp, t_first, t_last, &stats.deskew);
+      chooseMotion(imu_poses, T_imu_lidar, fallback, stamp, t_first, t_last, &stats.deskew);
   PointCloud& cloud = result.features.cloud;
   if (motion) {
-    cloud = deskewToScanEnd(*motion, projected.points);
+    cloud = deskewToScanEnd(*motion, points);
   } else {
-    cloud.reserve(projected.points.size());
-    for (const auto& p : projected.points) cloud.push_back(p.xyz);
+    cloud.reserve(points.size());
+    for (const auto& p : points) cloud.push_back(p.xyz);
   }
   stats.deskew_ms = msSince(start);
 
   start = Clock::now();
-  FeatureSet features = stats.ring_free_features
-                            ? extractNeighbourhoodFeatures(cloud, config.features)
-                            : extractRingFeatures(projected, cloud, config.features);
+  FeatureSet features = prepared.ring_features
+                            ? gatherRingFeatures(*prepared.ring_features, cloud, config.features)
+                            : extractNeighbourhoodFeatures(cloud, config.features);
   result.features.edges = std::move(features.edges);
   result.features.planes = std::move(features.planes);
   stats.unreliable_points = features.unreliable;
   stats.plane_candidates = features.plane_candidates;
   stats.edges = result.features.edges.size();
   stats.planes = result.features.planes.size();
-  stats.features_ms = msSince(start);
+  stats.features_ms += msSince(start);
   return result;
+}
+
+FrontEndResult processScan(const LidarScan& scan, const Trajectory& imu_poses,
+                           const Pose& T_imu_lidar, const Config& config,
+                           const std::optional<ConstantVelocity>& fallback) {
+  return completeScan(prepareScan(scan, config), imu_poses, T_imu_lidar, config, fallback);
 }
 
 }  // namespace liosam::frontend

@@ -12,13 +12,17 @@
 //   4. features: LOAM smoothness on the rings (feature_extraction.hpp), or k-nearest-
 //      neighbour shape for Livox clouds and for clouds without beam structure
 //      (neighbourhood_features.hpp).
+// Steps 1, 2 and the choice of ring features need no motion (prepareScan), steps 3 and 4
+// do (completeScan); processScan does both.
 // Everything is deterministic: the same input gives bit-identical output.
 #include <optional>
 
 #include "liosam/core/config.hpp"
 #include "liosam/core/types.hpp"
 #include "liosam/frontend/deskew.hpp"
+#include "liosam/frontend/feature_extraction.hpp"
 #include "liosam/frontend/point_cloud.hpp"
+#include "liosam/frontend/projection.hpp"
 
 namespace liosam::frontend {
 
@@ -64,6 +68,34 @@ struct FrontEndResult {
 /// used (extended at the end segments' rate); beyond it the fallback takes over.
 inline constexpr double kMaxTrajectoryExtrapolation = 0.005;
 
+/// The front end's part that needs no motion estimate: steps 1 and 2 and, for ring
+/// features, the choice of edge and plane points (step 4 without coordinates). A pure
+/// function of the scan and the configuration, so an offline run prepares the next scans on
+/// another thread while the estimator works on the current one, with the same result.
+struct PreparedScan {
+  double stamp = 0.0;
+  /// When the IMU must reach before the scan can be processed: the stamp plus the latest
+  /// usable point time of a cloud with times, else the stamp plus the scan period.
+  double sweep_end = 0.0;
+  ProjectedScan projected;
+  std::optional<RingFeatureChoice> ring_features;  // absent: neighbourhood features
+  FrontEndStats stats;  // counts and times of the steps done so far
+  double prepare_ms = 0.0;  // wall time of prepareScan
+};
+
+/// Throws std::invalid_argument, naming the scan time, for an unusable LidarConfig (N_SCAN
+/// outside [1, 1024], Horizon_SCAN outside [1, 65536], downsampleRate < 1, scan period <= 0,
+/// bad range limits) or rings beyond N_SCAN on more than 1 % of the points.
+PreparedScan prepareScan(const LidarScan& scan, const Config& config);
+
+/// Steps 3 and 4 on a prepared scan. `imu_poses` are T_world_imu covering the scan (may be
+/// empty); `fallback` as for processScan. Throws std::invalid_argument for a non-finite
+/// extrinsic.
+FrontEndResult completeScan(const PreparedScan& prepared, const Trajectory& imu_poses,
+                            const Pose& T_imu_lidar, const Config& config,
+                            const std::optional<ConstantVelocity>& fallback);
+
+/// prepareScan, then completeScan.
 /// `imu_poses` are T_world_imu covering the scan (may be empty); `fallback` is the body
 /// twist from the previous two scan poses (see constantVelocityFromPoses). Throws
 /// std::invalid_argument, naming the scan time, for an unusable LidarConfig (N_SCAN outside

@@ -1,7 +1,7 @@
 liosam_module(io
   SOURCES ros_time.cpp point_field.cpp point_time.cpp pointcloud2_decoder.cpp
     pointcloud2_encoder.cpp bag_writer.cpp
-    ros_conversions.cpp reorder_buffer.cpp bag_file.cpp bag_message.cpp bag_reader.cpp prefetching_reader.cpp
+    ros_conversions.cpp reorder_buffer.cpp bag_file.cpp bag_message.cpp bag_reader.cpp
   DEPS liosam_core liosam_ros1_bag spdlog::spdlog fmt::fmt Threads::Threads)
 liosam_test(io_test
   SOURCES bag_writer_test.cpp pointcloud2_decoder_test.cpp bag_reader_test.cpp

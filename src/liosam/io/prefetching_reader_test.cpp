@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "liosam/io/bag_reader.hpp"
 #include "liosam/io/bag_writer.hpp"
 
 namespace liosam::io {
@@ -75,7 +76,7 @@ TEST(PrefetchingReader, DeliversTheReadersMessagesInTheReadersOrder) {
     bag.selectTopics({"imu", "points"});
     std::vector<Seen> ahead;
     {
-      PrefetchingReader reader(bag, capacity);
+      PrefetchingReader<SensorMessage> reader([&] { return bag.next(); }, capacity);
       while (auto m = reader.next()) ahead.push_back(seen(*m));
       EXPECT_FALSE(reader.next());  // the end stays the end
     }
@@ -91,7 +92,7 @@ TEST(PrefetchingReader, StopsMidStreamAndHandsTheBagBack) {
   writeBag(path, 300);
   BagReader bag(path);
   bag.selectTopics({"imu", "points"});
-  PrefetchingReader reader(bag, 4);
+  PrefetchingReader<SensorMessage> reader([&] { return bag.next(); }, 4);
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(reader.next());
   reader.stop();
   EXPECT_FALSE(reader.next());
@@ -121,7 +122,7 @@ TEST(PrefetchingReader, RethrowsTheReadersErrorAfterTheMessagesBeforeIt) {
   strict.reorder_window = 0.0;
   BagReader bag(path, strict);
   bag.selectTopics({"imu"});
-  PrefetchingReader reader(bag);
+  PrefetchingReader<SensorMessage> reader([&] { return bag.next(); });
   int delivered = 0;
   try {
     while (reader.next()) ++delivered;

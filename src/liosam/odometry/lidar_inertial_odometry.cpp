@@ -20,15 +20,6 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-/// Time of the scan's last point (stamp + scan period when the cloud has no times).
-double scanEndTime(const LidarScan& scan, double scan_period) {
-  if (!scan.has_time) return scan.stamp + scan_period;
-  double last = 0.0;
-  for (const auto& p : scan.points)
-    if (std::isfinite(p.time) && p.time > last && p.time < 2.0 * scan_period) last = p.time;
-  return scan.stamp + last;
-}
-
 /// The lidar factor weighs the scan-to-map residuals as independent, each with the range
 /// noise of a VLP-16-class lidar (2 cm; datasheet +-3 cm; the simulator's 2 cm). The
 /// registration's information is computed with MatcherParams::point_sigma (5 cm), hence
@@ -83,23 +74,27 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
 
 void LidarInertialOdometry::addImu(const ImuSample& sample) { imu_.push(sample); }
 
-void LidarInertialOdometry::addScan(LidarScan scan) {
-  const double end = scanEndTime(scan, config_.lidar.scan_period);
-  pending_.push_back({std::move(scan), end});
+void LidarInertialOdometry::addScan(const LidarScan& scan) {
+  pending_.push_back(frontend::prepareScan(scan, config_));
+}
+
+void LidarInertialOdometry::addScan(frontend::PreparedScan scan) {
+  pending_.push_back(std::move(scan));
 }
 
 std::vector<ScanResult> LidarInertialOdometry::process(bool flush) {
   std::vector<ScanResult> results;
   while (!pending_.empty()) {
-    if (!flush && (imu_.empty() || imu_.backTime() < pending_.front().end)) break;
-    const PendingScan next = std::move(pending_.front());
+    if (!flush && (imu_.empty() || imu_.backTime() < pending_.front().sweep_end)) break;
+    const frontend::PreparedScan next = std::move(pending_.front());
     pending_.pop_front();
-    if (auto r = processScan(next.scan, next.end)) results.push_back(std::move(*r));
+    if (auto r = processScan(next)) results.push_back(std::move(*r));
   }
   return results;
 }
 
-std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& scan, double scan_end) {
+std::optional<ScanResult> LidarInertialOdometry::initialize(const frontend::PreparedScan& scan) {
+  const double scan_end = scan.sweep_end;
   if (imu_.empty() || imu_.frontTime() > scan.stamp - kImuBeforeFirstScan || imu_.backTime() < scan_end) {
     ++counters_.waiting_for_imu;
     return std::nullopt;
@@ -111,7 +106,7 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& sca
   const imu::NavState& x0 = init.state;
   const Trajectory poses = imu::posesBetween(x0, imu_, scan.stamp, scan_end, gravity_);
   const frontend::FrontEndResult fe =
-      frontend::processScan(scan, poses, config_.extrinsic.T_imu_lidar, config_, std::nullopt);
+      frontend::completeScan(scan, poses, config_.extrinsic.T_imu_lidar, config_, std::nullopt);
   const imu::NavState x_end = imu::propagate(x0, imu_, std::max(fe.scan_end_time, x0.t), gravity_);
   Matrix15d covariance = Matrix15d::Zero();
   covariance.topLeftCorner<6, 6>() = init.pose_covariance;
@@ -133,14 +128,14 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const LidarScan& sca
   return result;
 }
 
-std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& scan,
-                                                             double scan_end) {
+std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::PreparedScan& scan) {
   const auto start = Clock::now();
+  const double scan_end = scan.sweep_end;
   if (!initialized()) {
-    auto result = initialize(scan, scan_end);
+    auto result = initialize(scan);
     if (result) {
       ++counters_.scans;
-      result->timings.total_ms = msSince(start);
+      result->timings.total_ms = scan.prepare_ms + msSince(start);
     }
     return result;
   }
@@ -161,10 +156,10 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   std::optional<frontend::ConstantVelocity> fallback;
   if (previous_lidar_pose_ && last_lidar_pose_)
     fallback = frontend::constantVelocityFromPoses(*previous_lidar_pose_, *last_lidar_pose_);
-  const frontend::FrontEndResult fe = frontend::processScan(scan, poses, T_il, config_, fallback);
+  const frontend::FrontEndResult fe = frontend::completeScan(scan, poses, T_il, config_, fallback);
   if (fe.stats.deskew == frontend::DeskewSource::ConstantVelocity) ++counters_.constant_velocity_deskew;
   result.frontend = fe.stats;
-  result.timings.frontend_ms = msSince(t0);
+  result.timings.frontend_ms = scan.prepare_ms + msSince(t0);
 
   const double t_end = std::max(fe.scan_end_time, prev.t + 1e-3);
   std::shared_ptr<imu::Preintegration> preintegration;
@@ -240,7 +235,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
     result.T_world_imu_at_stamp = constantVelocityPrediction(bridged, fallback, scan.stamp).pose();
     result.timings.window_ms = msSince(t0);
     finishScan(result, fe.features, lidar);
-    result.timings.total_ms = msSince(start);
+    result.timings.total_ms = scan.prepare_ms + msSince(start);
     return result;
   }
   window_.add(predicted, preintegration, lidar);
@@ -270,7 +265,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const LidarScan& sc
   result.T_world_imu_at_stamp = state.pose() * (predicted.pose().inverse() * T_stamp_pred);
 
   finishScan(result, fe.features, lidar);
-  result.timings.total_ms = msSince(start);
+  result.timings.total_ms = scan.prepare_ms + msSince(start);
   return result;
 }
 

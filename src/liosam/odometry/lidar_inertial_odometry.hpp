@@ -38,6 +38,9 @@ struct Keyframe {
 
 enum class ScanStatus { Initialized, Tracked, ImuOnly, Reinitialized };
 
+/// Milliseconds spent on one scan by stage. frontend_ms includes frontend::prepareScan,
+/// which an offline run does ahead on the reading thread (pipeline::ScanReader), so the
+/// stages add up to the scan's cost, not to its latency on the estimator's thread.
 struct ScanTimings {
   double frontend_ms = 0.0, registration_ms = 0.0, window_ms = 0.0, map_ms = 0.0, total_ms = 0.0;
   /// Global graph (GPS, loops, correction) after this scan; set by pipeline::LioSamSystem,
@@ -77,7 +80,9 @@ class LidarInertialOdometry {
   explicit LidarInertialOdometry(const Config& config);
 
   void addImu(const ImuSample& sample);
-  void addScan(LidarScan scan);
+  void addScan(const LidarScan& scan);
+  /// A scan already through frontend::prepareScan (e.g. on a reading thread).
+  void addScan(frontend::PreparedScan scan);
   /// Processes the queued scans that the IMU now covers (all of them when `flush`).
   std::vector<ScanResult> process(bool flush = false);
 
@@ -92,14 +97,8 @@ class LidarInertialOdometry {
   void correctKeyframes(const std::vector<Pose>& T_world_imu);
 
  private:
-  /// A queued scan and the time of its last point (computed once: process() looks at the
-  /// queue after every IMU sample).
-  struct PendingScan {
-    LidarScan scan;
-    double end = 0.0;
-  };
-  std::optional<ScanResult> processScan(const LidarScan& scan, double scan_end);
-  std::optional<ScanResult> initialize(const LidarScan& scan, double scan_end);
+  std::optional<ScanResult> processScan(const frontend::PreparedScan& scan);
+  std::optional<ScanResult> initialize(const frontend::PreparedScan& scan);
   /// Restarts the window at `state` with a wide prior after a failure or a correction.
   void restart(const imu::NavState& state, const std::optional<LidarMeasurement>& lidar);
   /// LIO-SAM's feature gate: enough edges or enough planes (either kind suffices).
@@ -118,7 +117,7 @@ class LidarInertialOdometry {
   registration::LocalMap local_map_;
   registration::MatcherParams matcher_;
   KeyframeSelector selector_;
-  std::deque<PendingScan> pending_;
+  std::deque<frontend::PreparedScan> pending_;
   std::vector<Keyframe> keyframes_;
   std::optional<StampedPose> previous_lidar_pose_;  // for the constant-velocity fallback
   std::optional<StampedPose> last_lidar_pose_;

@@ -29,7 +29,11 @@ class LioSamSystem {
   explicit LioSamSystem(const Config& config);
 
   void addImu(const ImuSample& sample) { odometry_.addImu(sample); }
-  void addScan(LidarScan scan) { scans_.push_back(std::move(scan)); }
+  /// Throws std::invalid_argument for a scan that contradicts the lidar configuration
+  /// (frontend::prepareScan).
+  void addScan(const LidarScan& scan) { scans_.push_back(frontend::prepareScan(scan, config_)); }
+  /// A scan already through frontend::prepareScan with this system's configuration.
+  void addScan(frontend::PreparedScan scan) { scans_.push_back(std::move(scan)); }
   /// A GNSS fix (NavSatFix or local odometry); ignored when GPS is disabled.
   void addGps(const GpsFix& fix) { graph_.addGps(fix); }
   /// Results of the scans the IMU now covers, in stream order (all pending when `flush`).
@@ -61,7 +65,7 @@ class LioSamSystem {
   Config config_;
   odometry::LidarInertialOdometry odometry_;
   graph::GlobalGraph graph_;
-  std::deque<LidarScan> scans_;
+  std::deque<frontend::PreparedScan> scans_;
   CorrectedTrajectory trajectory_;
   std::size_t corrections_ = 0;
   ExtrinsicCheck extrinsic_check_;

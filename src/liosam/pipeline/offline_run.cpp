@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -29,6 +31,29 @@ std::vector<std::string> inputTopics(const Config& config, const io::BagReader& 
                  reader.path(), config.topics.gps);
   }
   return topics;
+}
+
+/// A bag message, its scan already through frontend::prepareScan (on the reading thread).
+struct InputMessage {
+  double stamp = 0.0;
+  std::variant<ImuSample, frontend::PreparedScan, GpsFix> data;
+};
+
+std::optional<InputMessage> readPrepared(io::BagReader& bag, const Config& config) {
+  std::optional<io::SensorMessage> message = bag.next();
+  if (!message) return std::nullopt;
+  InputMessage input;
+  input.stamp = message->stamp();
+  std::visit(
+      [&](auto& data) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(data)>, LidarScan>) {
+          input.data = frontend::prepareScan(data, config);
+        } else {
+          input.data = std::move(data);
+        }
+      },
+      message->data);
+  return input;
 }
 
 std::string progressText(const RunStatistics& stats, const LioSamSystem& lio) {
@@ -61,17 +86,19 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   };
   bool interrupted = false;
   double stream_time = 0.0;
-  io::PrefetchingReader reader(bag);
+  // The front end's motion-free part of the next scans runs ahead on the reading thread:
+  // a pure function of each scan, so the run's result does not depend on the timing.
+  io::PrefetchingReader<InputMessage> reader([&] { return readPrepared(bag, config); });
   while (auto message = reader.next()) {
     if (interrupt != nullptr && interrupt->load()) {
       interrupted = true;
       break;
     }
-    stream_time = message->stamp() - bag_start;
+    stream_time = message->stamp - bag_start;
     if (options.max_duration > 0.0 && stream_time > options.max_duration) break;
     if (auto* imu = std::get_if<ImuSample>(&message->data)) {
       lio.addImu(*imu);
-    } else if (auto* scan = std::get_if<LidarScan>(&message->data)) {
+    } else if (auto* scan = std::get_if<frontend::PreparedScan>(&message->data)) {
       lio.addScan(std::move(*scan));
     } else if (auto* fix = std::get_if<GpsFix>(&message->data)) {
       lio.addGps(*fix);

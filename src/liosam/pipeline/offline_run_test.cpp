@@ -1,4 +1,5 @@
-// End to end on a simulated recording: `liosam run` must be accurate and deterministic, and
+// End to end on a simulated recording: `liosam run` must be accurate and deterministic (also
+// against the same run without its read-ahead thread), and
 // loop closures must remove the odometry's drift (paper Table II: LIO-odom vs LIO-SAM).
 #include "liosam/pipeline/offline_run.hpp"
 
@@ -10,14 +11,38 @@
 
 #include "liosam/eval/evaluate.hpp"
 #include "liosam/eval/loop_check.hpp"
+#include "liosam/io/bag_reader.hpp"
 #include "liosam/output/g2o_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
+#include "liosam/pipeline/lio_sam_system.hpp"
 #include "liosam/pipeline/recording_run.hpp"
 #include "liosam/sim/recording.hpp"
 #include "liosam/sim/scenario.hpp"
 
 namespace liosam::pipeline {
 namespace {
+
+/// The online trajectory (each scan's estimate at its stamp) of the recording read,
+/// prepared and processed on this thread, without runBag's read-ahead.
+Trajectory runInline(const std::string& bag_path, const std::string& params) {
+  Config config = loadConfig(params);
+  config.gps.enable = false;
+  config.loop.enable = false;
+  io::BagReader bag(bag_path);
+  bag.selectTopics({config.topics.point_cloud, config.topics.imu});
+  LioSamSystem lio(config);
+  Trajectory online;
+  const auto collect = [&](const std::vector<odometry::ScanResult>& results) {
+    for (const auto& r : results) online.push_back({r.stamp, r.T_world_imu_at_stamp});
+  };
+  while (auto message = bag.next()) {
+    if (const auto* imu = std::get_if<ImuSample>(&message->data)) lio.addImu(*imu);
+    if (const auto* scan = std::get_if<LidarScan>(&message->data)) lio.addScan(*scan);
+    collect(lio.process());
+  }
+  collect(lio.process(/*flush=*/true));
+  return online;
+}
 
 class OfflineRunTest : public ::testing::Test {
  protected:
@@ -59,6 +84,12 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, test::readFile(dir_ + "/run2/trajectory.tum"));
   EXPECT_EQ(test::readFile(dir_ + "/run1/keyframes.tum"), test::readFile(dir_ + "/run2/keyframes.tum"));
+  // runBag prepares the scans ahead on its reading thread; the same as doing it in line.
+  const Trajectory online = runInline(bag_, dir_ + "/sim/params.yaml");
+  ASSERT_GT(online.size(), 550u);
+  writeTrajectory(dir_ + "/inline_online.tum", online, TrajectoryFormat::Tum);
+  EXPECT_EQ(test::readFile(dir_ + "/inline_online.tum"),
+            test::readFile(dir_ + "/run1/trajectory_online.tum"));
 
   // Accuracy against ground truth. Measured on this recording: ATE 0.068 m, end-to-end
   // 0.23 m (0.3 % of 75 m) with the lidar factor at 0.01 x the registration information;
