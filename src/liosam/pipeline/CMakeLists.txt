@@ -6,9 +6,9 @@ liosam_module(pipeline
 add_library(liosam INTERFACE)
 target_link_libraries(liosam INTERFACE liosam_pipeline)
 
-# The extrinsic check's parts on synthetic clouds and rotations (< 1 s).
-liosam_test(extrinsic_check_test
-  SOURCES extrinsic_check_test.cpp
+# The extrinsic check's parts on synthetic clouds and rotations, the run summary (< 1 s).
+liosam_test(pipeline_parts_test
+  SOURCES extrinsic_check_test.cpp run_summary_test.cpp
   DEPS liosam_pipeline)
 
 liosam_test(pipeline_test

@@ -26,11 +26,20 @@ void RunStatistics::add(const odometry::ScanResult& r) {
   graph_ms_.push_back(r.timings.graph_ms);
   total_ms_.push_back(r.timings.total_ms);
   if (r.degenerate) ++degenerate_;
+  if (r.registration.iterations > 0) {
+    iterations_.push_back(r.registration.iterations);
+    map_searches_.push_back(static_cast<double>(r.registration.map_searches));
+    if (!r.registration.converged) ++not_converged_;
+  }
 }
 
 nlohmann::json RunStatistics::toJson() const {
   return {{"scans", scans()},
           {"degenerate_scans", degenerate_},
+          {"registration",
+           {{"iterations", percentiles(iterations_)},
+            {"map_searches", percentiles(map_searches_)},
+            {"not_converged", not_converged_}}},
           {"ms_per_scan",
            {{"frontend", percentiles(frontend_ms_)},
             {"registration", percentiles(registration_ms_)},

@@ -24,7 +24,9 @@ class RunStatistics {
 
  private:
   std::vector<double> frontend_ms_, registration_ms_, window_ms_, map_ms_, graph_ms_, total_ms_;
+  std::vector<double> iterations_, map_searches_;  // of the scans that were registered
   std::size_t degenerate_ = 0;
+  std::size_t not_converged_ = 0;  // registered scans that ran out of iterations
 };
 
 nlohmann::json countersToJson(const odometry::OdometryCounters& counters);
