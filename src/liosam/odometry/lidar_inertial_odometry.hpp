@@ -39,7 +39,7 @@ struct Keyframe {
 enum class ScanStatus { Initialized, Tracked, ImuOnly, Reinitialized };
 
 /// Milliseconds spent on one scan by stage. frontend_ms includes frontend::prepareScan,
-/// which an offline run does ahead on the reading thread (pipeline::ScanReader), so the
+/// which an offline run (pipeline::runBag) does ahead on its reading thread, so the
 /// stages add up to the scan's cost, not to its latency on the estimator's thread.
 struct ScanTimings {
   double frontend_ms = 0.0, registration_ms = 0.0, window_ms = 0.0, map_ms = 0.0, total_ms = 0.0;
