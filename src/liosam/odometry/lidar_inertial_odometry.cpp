@@ -1,5 +1,6 @@
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -65,6 +66,7 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
       imu_(config.imu),
       window_(WindowParams{config.mapping.window_size, 10}, gravity_, config.extrinsic.T_imu_lidar),
       local_map_(registration::localMapParamsFrom(config)),
+      sub_keyframes_(registration::subKeyframeParamsFrom(config)),
       matcher_(registration::matcherParamsFrom(config)) {
   matcher_.degeneracy_threshold = 0.0;  // soft handling of degeneracy, see processScan
   matcher_.weak_translation_per_correspondence = kWeakTranslationPerCorrespondence;
@@ -323,27 +325,39 @@ void LidarInertialOdometry::addKeyframe(ScanResult& result, const frontend::Feat
   kf.planes = features.planes;
   kf.cloud = registration::voxelDownsample(features.cloud, config_.output.map_leaf);
   kf.information = information;
-  local_map_.addKeyframe(kf.id, registration::transformCloud(kf.edges, kf.T_world_lidar),
-                         registration::transformCloud(kf.planes, kf.T_world_lidar));
+  sub_keyframes_.add(kf.id, kf.T_world_lidar.translation());
   result.keyframe_id = kf.id;
   keyframes_.push_back(std::move(kf));
   ++counters_.keyframes;
+  updateLocalMap();
+}
+
+void LidarInertialOdometry::updateLocalMap() {
+  const std::vector<int> wanted = sub_keyframes_.around(keyframes_.back().T_world_lidar.translation());
+  const std::deque<int> present = local_map_.keyframeIds();
+  for (int id : present) {
+    if (!std::binary_search(wanted.begin(), wanted.end(), id)) local_map_.removeKeyframe(id);
+  }
+  for (int id : wanted) {
+    if (local_map_.contains(id)) continue;
+    const Keyframe& kf = keyframes_[static_cast<std::size_t>(id)];
+    local_map_.addKeyframe(id, registration::transformCloud(kf.edges, kf.T_world_lidar),
+                           registration::transformCloud(kf.planes, kf.T_world_lidar));
+  }
 }
 
 void LidarInertialOdometry::correctKeyframes(const std::vector<Pose>& T_world_imu) {
   if (T_world_imu.size() != keyframes_.size() || keyframes_.empty()) return;
   const Pose correction = T_world_imu.back() * keyframes_.back().T_world_imu.inverse();
-  std::vector<registration::KeyframeFeatures> recent;
-  const std::size_t n = static_cast<std::size_t>(config_.mapping.sub_keyframes);
+  sub_keyframes_.clear();
   for (std::size_t i = 0; i < keyframes_.size(); ++i) {
     Keyframe& kf = keyframes_[i];
     kf.T_world_imu = T_world_imu[i];
     kf.T_world_lidar = kf.T_world_imu * config_.extrinsic.T_imu_lidar;
-    if (keyframes_.size() - i <= n)
-      recent.push_back({kf.id, registration::transformCloud(kf.edges, kf.T_world_lidar),
-                        registration::transformCloud(kf.planes, kf.T_world_lidar)});
+    sub_keyframes_.add(kf.id, kf.T_world_lidar.translation());
   }
-  local_map_.rebuild(recent);
+  local_map_.clear();
+  updateLocalMap();
   selector_.accept(keyframes_.back().T_world_lidar);
   imu::NavState s = window_.newest();
   const Pose moved = correction * s.pose();

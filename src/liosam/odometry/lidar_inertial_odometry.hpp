@@ -22,6 +22,7 @@
 #include "liosam/odometry/sliding_window.hpp"
 #include "liosam/registration/local_map.hpp"
 #include "liosam/registration/scan_matcher.hpp"
+#include "liosam/registration/sub_keyframes.hpp"
 
 namespace liosam::odometry {
 
@@ -108,6 +109,8 @@ class LidarInertialOdometry {
                   const std::optional<LidarMeasurement>& lidar);
   void addKeyframe(ScanResult& result, const frontend::Features& features,
                    const Matrix6d& information);
+  /// The local map holds the sub-keyframes around the newest keyframe (sub_keyframes.hpp).
+  void updateLocalMap();
 
   Config config_;
   Vec3 gravity_;
@@ -115,6 +118,7 @@ class LidarInertialOdometry {
   imu::ImuBuffer imu_;
   SlidingWindow window_;
   registration::LocalMap local_map_;
+  registration::SubKeyframeIndex sub_keyframes_;
   registration::MatcherParams matcher_;
   KeyframeSelector selector_;
   std::deque<frontend::PreparedScan> pending_;

@@ -57,12 +57,14 @@ class OfflineRunTest : public ::testing::Test {
     options.scale = 0.06;
     bag_ = sim::simulateToDirectory(sim::makeScenario(options), dir_ + "/sim").bag_path;
   }
-  /// LIO-odom (GPS and loops off) unless `loops`.
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
-  static nlohmann::json run(const std::string& out, bool loops = false) {
+  /// LIO-odom (GPS and loops off) unless `loops`; `recent_map`: the odometry's local map
+  /// holds only the most recent keyframes (no spatial sub-keyframes).
+  static nlohmann::json run(const std::string& out, bool loops = false, bool recent_map = false) {
     return test::runRecording(dir_, bag_, out, [&](Config& c) {
       c.gps.enable = false;
       c.loop.enable = loops;
+      if (recent_map) c.mapping.search_radius = 0.0;
     });
   }
   static eval::Result evaluate(const std::string& out) { return test::evaluateRun(dir_, out); }
@@ -93,10 +95,12 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
 
   // Accuracy against ground truth. Measured on this recording: ATE 0.068 m, end-to-end
   // 0.23 m (0.3 % of 75 m) with the lidar factor at 0.01 x the registration information;
-  // ATE 0.0060 m, end-to-end 0.019 m (0.025 %) since it weighs residuals at 2 cm.
+  // ATE 0.0060 m, end-to-end 0.019 m since it weighs residuals at 2 cm; ATE 0.0034 m,
+  // end-to-end 0.0071 m (0.01 %) since the local map has the keyframes within 50 m (the
+  // bounds fail without them).
   const eval::Result r = evaluate("run1");
-  EXPECT_LT(r.ate_translation.rmse, 0.02);
-  EXPECT_LT(r.end_to_end, 0.06);
+  EXPECT_LT(r.ate_translation.rmse, 0.008);
+  EXPECT_LT(r.end_to_end, 0.014);
   EXPECT_GT(r.path_length, 70.0);
 
   // Outputs the issue asks for exist and are readable.
@@ -107,9 +111,12 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
 }
 
 TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
-  if (!std::filesystem::exists(dir_ + "/run1/trajectory.tum")) run("run1");
-  const nlohmann::json summary = run("loops", /*loops=*/true);
-  const eval::Result odom = evaluate("run1");
+  // The odometry maps the keyframes within 50 m besides the recent ones, which on this 75 m
+  // loop already registers the last scans to the first keyframes (end-to-end 0.007 m
+  // measured). To see what loop factors do, both runs map the 25 most recent keyframes only.
+  run("recent", /*loops=*/false, /*recent_map=*/true);
+  const nlohmann::json summary = run("loops", /*loops=*/true, /*recent_map=*/true);
+  const eval::Result odom = evaluate("recent");
   const eval::Result sam = evaluate("loops");
   EXPECT_GE(summary["graph"]["loops"]["added"].get<int>(), 1);
   // Measured: end-to-end 0.019 m without loops, 0.0017 m with (11x); ATE 0.0060 -> 0.0019 m

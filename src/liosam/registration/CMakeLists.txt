@@ -4,6 +4,7 @@ liosam_module(registration
     neighbor_cache.cpp
     degeneracy.cpp
     local_map.cpp
+    sub_keyframes.cpp
     scan_match_factor.cpp
     scan_matcher.cpp
     voxel_downsample.cpp
@@ -17,6 +18,7 @@ liosam_test(registration_test
     correspondence_test.cpp
     scan_match_factor_test.cpp
     scan_matcher_test.cpp
+    sub_keyframes_test.cpp
     voxel_downsample_test.cpp
     voxel_map_test.cpp
   DEPS liosam_registration)

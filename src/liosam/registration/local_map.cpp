@@ -9,7 +9,7 @@ LocalMapParams localMapParamsFrom(const Config& config) {
   LocalMapParams params;
   params.edge_leaf = config.features.mapping_corner_leaf;
   params.plane_leaf = config.features.mapping_surf_leaf;
-  params.max_keyframes = config.mapping.sub_keyframes;
+  params.max_keyframes = 0;  // which keyframes: SubKeyframeIndex (sub_keyframes.hpp)
   return params;
 }
 
@@ -38,17 +38,6 @@ bool LocalMap::removeKeyframe(int id) {
   planes_.remove(id);
   order_.erase(std::find(order_.begin(), order_.end(), id));
   return true;
-}
-
-void LocalMap::rebuild(const std::vector<KeyframeFeatures>& keyframes) {
-  clear();
-  const std::size_t kept = params_.max_keyframes > 0
-                               ? std::min(keyframes.size(),
-                                          static_cast<std::size_t>(params_.max_keyframes))
-                               : keyframes.size();
-  for (std::size_t i = keyframes.size() - kept; i < keyframes.size(); ++i) {
-    addKeyframe(keyframes[i]);
-  }
 }
 
 void LocalMap::clear() {

@@ -1,8 +1,8 @@
 #pragma once
 // LocalMap: the edge and planar feature maps that scans are registered to, built from a
 // window of keyframes (LIO-SAM's sub-keyframes; paper Sec. III-C). Keyframes enter and leave
-// one at a time at a cost proportional to their own size; the whole map is rebuilt only when
-// the keyframe poses are corrected (loop closure, GPS).
+// one at a time at a cost proportional to their own size (which ones: SubKeyframeIndex); the
+// whole map is rebuilt only when the keyframe poses are corrected (loop closure, GPS).
 //
 // The same class serves loop closure: build a LocalMap with max_keyframes = 0 (unbounded)
 // from the ±m neighbours of a candidate and register the new keyframe to it with
@@ -20,9 +20,11 @@ struct LocalMapParams {
   double edge_leaf = 0.2;      // m (FeatureConfig::mapping_corner_leaf)
   double plane_leaf = 0.4;     // m (FeatureConfig::mapping_surf_leaf)
   double search_radius = 1.0;  // m, knn is exact within it (>= max_neighbor_distance)
-  int max_keyframes = 25;      // MappingConfig::sub_keyframes; 0 = no limit
+  int max_keyframes = 25;      // oldest dropped beyond it; 0 = no limit
 };
 
+/// The leaves from the configuration, no keyframe limit (the odometry picks the keyframes
+/// with SubKeyframeIndex, loop closure takes a candidate's neighbours).
 LocalMapParams localMapParamsFrom(const Config& config);
 
 /// One keyframe's features in the world frame.
@@ -44,9 +46,6 @@ class LocalMap {
   }
   /// Returns false if the keyframe is not in the map.
   bool removeKeyframe(int id);
-  /// Replaces the contents by these keyframes (e.g. re-transformed with corrected poses), added
-  /// in the given order, so with more than max_keyframes only the last ones remain.
-  void rebuild(const std::vector<KeyframeFeatures>& keyframes);
   void clear();
 
   bool contains(int id) const { return edges_.contains(id); }

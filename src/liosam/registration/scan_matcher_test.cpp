@@ -91,7 +91,7 @@ TEST_F(StreetRegistration, TooFewCorrespondencesKeepsTheGuess) {
 
 TEST_F(StreetRegistration, LoopClosureMapFromGivenKeyframes) {
   // A temporary unbounded map from the +-12 neighbours of a candidate keyframe (here 12),
-  // built with rebuild(), registers a revisit scan with the same matcher.
+  // built from them, registers a revisit scan with the same matcher.
   std::vector<KeyframeFeatures> neighbours;
   for (int id = 0; id <= 24; ++id) {
     const Pose T = test_scene::poseAlong(id);
@@ -101,7 +101,7 @@ TEST_F(StreetRegistration, LoopClosureMapFromGivenKeyframes) {
   LocalMapParams params;
   params.max_keyframes = 0;
   LocalMap loop_map(params);
-  loop_map.rebuild(neighbours);
+  for (const KeyframeFeatures& kf : neighbours) loop_map.addKeyframe(kf);
   EXPECT_EQ(loop_map.keyframeIds().size(), 25u);
   const Pose revisit = test_scene::poseAlong(12.6);
   const test_scene::Features scan = test_scene::scan(*scene_, revisit, 4242);

@@ -141,23 +141,5 @@ TEST(LocalMap, KeepsTheMostRecentKeyframes) {
   EXPECT_EQ(map.keyframeIds(), (std::deque<int>{3, 5}));
 }
 
-TEST(LocalMap, RebuildReplacesTheContent) {
-  LocalMapParams params;
-  params.max_keyframes = 2;
-  LocalMap map(params);
-  map.addKeyframe(0, randomCloud(1, 100, 3.f), randomCloud(2, 100, 3.f));
-  std::vector<KeyframeFeatures> corrected;
-  for (int id = 10; id < 13; ++id) {
-    corrected.push_back({id, randomCloud(500 + id, 200, 3.f), randomCloud(600 + id, 800, 3.f)});
-  }
-  map.rebuild(corrected);
-  EXPECT_EQ(map.keyframeIds(), (std::deque<int>{11, 12}));
-  LocalMap reference(params);
-  reference.addKeyframe(corrected[1]);
-  reference.addKeyframe(corrected[2]);
-  expectSameMap(map.edges(), reference.edges());
-  expectSameMap(map.planes(), reference.planes());
-}
-
 }  // namespace
 }  // namespace liosam::registration
