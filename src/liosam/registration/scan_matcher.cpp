@@ -1,6 +1,7 @@
 #include "liosam/registration/scan_matcher.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "liosam/core/so3.hpp"
 #include "liosam/registration/residuals.hpp"
@@ -67,15 +68,17 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
                                 const MatcherParams& params) {
   RegistrationResult result;
   result.T_world_lidar = T_world_lidar_guess;
-  Associator associator(map, edges_lidar, planes_lidar, params.association);
+  Associator first(map, edges_lidar, planes_lidar, params.association);
+  std::optional<Associator> held_associator;
+  Associator* associator = &first;
   Correspondences correspondences;
   Matrix6d keep = Matrix6d::Identity();  // I - P, projector on the constrained directions
   Matrix6d free = Matrix6d::Identity();  // I minus the held weak translations
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    Correspondences current = associator.associate(result.T_world_lidar);
+    Correspondences current = associator->associate(result.T_world_lidar);
     if (current.size() < params.min_correspondences) break;
     correspondences = std::move(current);
-    const NormalEquations ne =
+    NormalEquations ne =
         buildNormalEquations(correspondences, result.T_world_lidar, iteration == 0);
     if (iteration == 0) {
       result.degeneracy = analyzeDegeneracy(ne.H_unweighted, params.degeneracy_threshold);
@@ -83,6 +86,15 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
       result.weak_translation = findWeakTranslation(ne.H_unweighted, correspondences.size(),
                                                     params.weak_translation_per_correspondence);
       if (params.hold_weak_translation) free -= result.weak_translation.projector;
+      if (params.hold_weak_translation && result.weak_translation.any() && params.held_association) {
+        held_associator.emplace(map, edges_lidar, planes_lidar, *params.held_association);
+        Correspondences held = held_associator->associate(result.T_world_lidar);
+        if (held.size() >= params.min_correspondences) {  // else: the first association
+          associator = &*held_associator;
+          correspondences = std::move(held);
+          ne = buildNormalEquations(correspondences, result.T_world_lidar, false);
+        }
+      }
     }
     const Vector6d step = keep * solveNormalEquations(free * ne.H * free, free * ne.g);
     result.T_world_lidar = applyIncrement(result.T_world_lidar, step);
@@ -93,7 +105,7 @@ RegistrationResult registerScan(const LocalMap& map, const PointCloud& edges_lid
       break;
     }
   }
-  result.map_searches = associator.searches();
+  result.map_searches = first.searches() + (held_associator ? held_associator->searches() : 0);
   if (correspondences.size() == 0) return result;
   const NormalEquations at_solution =
       buildNormalEquations(correspondences, result.T_world_lidar, false);

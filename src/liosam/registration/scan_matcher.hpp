@@ -12,6 +12,8 @@
 #include "liosam/core/config.hpp"
 #include "liosam/core/types.hpp"
 #include "liosam/registration/correspondence.hpp"
+#include <optional>
+
 #include "liosam/registration/degeneracy.hpp"
 #include "liosam/registration/local_map.hpp"
 
@@ -30,6 +32,11 @@ struct MatcherParams {
   /// other ones, so the rotations are solved at the guessed translation).
   double weak_translation_per_correspondence = 0.0;
   bool hold_weak_translation = false;
+  /// When a weak translation is held: the association used from the first iteration on
+  /// (unset: `association`). Rotations and the other translations are then measured against
+  /// a chain of keyframes with nothing else to reference them (no gravity along an axis the
+  /// IMU carries), so a bias in the matched planes accumulates from keyframe to keyframe.
+  std::optional<AssociationParams> held_association;
 };
 
 MatcherParams matcherParamsFrom(const Config& config);

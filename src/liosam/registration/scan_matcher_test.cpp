@@ -1,3 +1,4 @@
+#include <cstdio>
 #include "liosam/registration/scan_matcher.hpp"
 
 #include <cmath>
@@ -158,6 +159,41 @@ TEST_F(CorridorRegistration, WeakTranslationIsTheAxisAndHoldingItKeepsTheGuessTh
   axis.head<3>() = held;
   EXPECT_LT((kept * axis).norm(), 1e-9 * r.information.norm());
   EXPECT_NEAR(kept(2, 2), r.information(2, 2), 0.05 * r.information(2, 2));  // floor: z
+}
+
+// While the axis is held, pitch, roll and height are measured only against the chain of
+// keyframes, so the matcher takes MatcherParams::held_association (the odometry's: planes
+// within 5 cm, spread 0.2): LIO-SAM's 0.2 m test admits planes fitted across the floor-wall
+// junction, tilted between the floor's normal and the wall's, which biased the simulated
+// corridor's pitch and height by keyframe after keyframe.
+TEST_F(CorridorRegistration, HeldScanMatchesNoPlaneAcrossTheFloorWallJunction) {
+  AssociationParams strict;
+  strict.plane_max_deviation = 0.05;
+  strict.plane_min_spread = 0.2;
+  const auto tilted = [](const Correspondences& c) {
+    int n = 0;
+    for (const PlaneCorrespondence& p : c.planes) n += std::abs(p.normal.z()) > 0.15 && std::abs(p.normal.z()) < 0.95;
+    return n;
+  };
+  const Correspondences loose = findCorrespondences(map, features.edges, features.planes, truth, {});
+  const Correspondences tight = findCorrespondences(map, features.edges, features.planes, truth, strict);
+  std::printf("tilted planes: loose %d of %zu, strict %d of %zu\n", tilted(loose), loose.planes.size(), tilted(tight), tight.planes.size());
+  EXPECT_GE(tilted(loose), 10);
+  EXPECT_LT(tilted(tight), 0.6 * tilted(loose));  // measured 99 -> 42
+
+  MatcherParams params;
+  params.degeneracy_threshold = 0.0;
+  params.weak_translation_per_correspondence = 0.01;
+  params.hold_weak_translation = true;
+  const RegistrationResult plain = registerScan(map, features.edges, features.planes, guess, params);
+  params.held_association = strict;
+  const RegistrationResult held = registerScan(map, features.edges, features.planes, guess, params);
+  ASSERT_EQ(held.weak_translation.count, 1);
+  EXPECT_LT(held.plane_correspondences, plain.plane_correspondences);
+  const Eigen::Vector3d axis = held.weak_translation.projector.col(0).head<3>().normalized();
+  EXPECT_NEAR(axis.dot(held.T_world_lidar.translation() - guess.translation()), 0.0, 1e-9);
+  EXPECT_LT(std::abs(held.T_world_lidar.translation().y() - truth.translation().y()), 0.01);
+  EXPECT_LT(std::abs(held.T_world_lidar.translation().z() - truth.translation().z()), 0.01);
 }
 
 TEST_F(StreetRegistration, StreetMeasuresEveryTranslation) {
