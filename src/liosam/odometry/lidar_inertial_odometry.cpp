@@ -39,6 +39,23 @@ constexpr double kWeakTranslationPerCorrespondence = 0.01;
 /// Fully measured scans (10 s at 10 Hz) before a direction is left to the IMU: before the
 /// biases are estimated, the IMU alone drifts (the corridor's start: 0.11 m in 4 s).
 constexpr std::size_t kScansBeforeImuCarries = 100;
+/// After a held scan, the weak-translation threshold is this many times higher (hysteresis).
+/// In the corridor single scans crossed 0.01 and, measured at full weight, locked onto the
+/// last keyframe: velocity jumps of 0.3-1 m/s and accelerometer-bias jumps (the park's trail,
+/// 0.05-0.08, is far above 0.02).
+constexpr double kReleaseMargin = 2.0;
+/// The plane test while a translation is held (registration::MatcherParams::held_association).
+/// There pitch, roll and height are measured only against the chain of keyframes, and a
+/// plane fitted across a floor-wall junction (LIO-SAM's test admits neighbours up to 0.2 m
+/// off the plane) biases them; the bias accumulates from keyframe to keyframe with nothing to
+/// correct it (gravity leaks along the axis the IMU carries). Measured with a lidar-only
+/// chain probe in the simulated corridor (scans de-skewed and the axis placed at ground truth,
+/// keyframes at the registered poses): the same pitch drift as the odometry's (-0.13 deg and
+/// +0.19 m height after 75 m); planes within 0.05 m halve it (-0.06 deg, +0.10 m). 0.05 m is
+/// 2.5 x the lidar's 2 cm range noise; the spread test (middle PCA eigenvalue >= 0.2 x the
+/// largest, was 0.05) rejects neighbours strung along the junction.
+constexpr double kHeldPlaneMaxDeviation = 0.05;
+constexpr double kHeldPlaneMinSpread = 0.2;
 /// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
 constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
@@ -70,6 +87,10 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
       matcher_(registration::matcherParamsFrom(config)) {
   matcher_.degeneracy_threshold = 0.0;  // soft handling of degeneracy, see processScan
   matcher_.weak_translation_per_correspondence = kWeakTranslationPerCorrespondence;
+  registration::AssociationParams held = matcher_.association;
+  held.plane_max_deviation = kHeldPlaneMaxDeviation;
+  held.plane_min_spread = kHeldPlaneMinSpread;
+  matcher_.held_association = held;
   selector_.distance = config.mapping.keyframe_dist;
   selector_.angle = config.mapping.keyframe_angle;
 }
@@ -177,6 +198,9 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
   t0 = Clock::now();
   registration::MatcherParams matcher = matcher_;
   matcher.hold_weak_translation = fully_measured_scans_ >= kScansBeforeImuCarries;
+  // Hysteresis: after a held scan the axis counts as measured again only with a margin, so
+  // scans whose information merely flickers above the threshold do not lock onto keyframes.
+  if (last_scan_held_) matcher.weak_translation_per_correspondence *= kReleaseMargin;
   result.registration = registration::registerScan(local_map_, fe.features.edges, fe.features.planes,
                                                    predicted.pose() * T_il, matcher);
   result.timings.registration_ms = msSince(t0);
@@ -198,6 +222,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
       result.lidar_information = reg.information;
     }
     if (!reg.weak_translation.any()) ++fully_measured_scans_;
+    last_scan_held_ = reg.weak_translation.any() && matcher.hold_weak_translation;
     lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * result.lidar_information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
     // counted. The estimator weighs every direction by the registration's information, so

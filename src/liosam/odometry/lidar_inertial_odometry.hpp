@@ -130,6 +130,8 @@ class LidarInertialOdometry {
   /// Registered scans that measured every translation: until there are enough, the biases
   /// are not known well enough for the IMU to carry a direction alone.
   std::size_t fully_measured_scans_ = 0;
+  /// The previous registered scan had a translation held (hysteresis of the weak test).
+  bool last_scan_held_ = false;
 };
 
 }  // namespace liosam::odometry
