@@ -46,16 +46,18 @@ constexpr std::size_t kScansBeforeImuCarries = 100;
 constexpr double kReleaseMargin = 2.0;
 /// The plane test while a translation is held (registration::MatcherParams::held_association).
 /// There pitch, roll and height are measured only against the chain of keyframes, and a
-/// plane fitted across a floor-wall junction (LIO-SAM's test admits neighbours up to 0.2 m
+/// plane fitted across a floor-wall junction (LIO-SAM's test admits 5 neighbours up to 0.2 m
 /// off the plane) biases them; the bias accumulates from keyframe to keyframe with nothing to
 /// correct it (gravity leaks along the axis the IMU carries). Measured with a lidar-only
 /// chain probe in the simulated corridor (scans de-skewed and the axis placed at ground truth,
-/// keyframes at the registered poses): the same pitch drift as the odometry's (-0.13 deg and
-/// +0.19 m height after 75 m); planes within 0.05 m halve it (-0.06 deg, +0.10 m). 0.05 m is
-/// 2.5 x the lidar's 2 cm range noise; the spread test (middle PCA eigenvalue >= 0.2 x the
-/// largest, was 0.05) rejects neighbours strung along the junction.
-constexpr double kHeldPlaneMaxDeviation = 0.05;
-constexpr double kHeldPlaneMinSpread = 0.2;
+/// keyframes at the registered poses; no IMU): after 75 m of corridor pitch -0.139 deg and
+/// height +0.19 m with LIO-SAM's test, -0.014 deg and +0.026 m with this one (8 neighbours
+/// within 0.04 m, 2 x the lidar's 2 cm range noise; middle PCA eigenvalue >= 0.3 x the largest,
+/// was 0.05, which rejects neighbours strung along the junction). In the registration test
+/// corridor it leaves 1 of 99 planes with a normal between the floor's and the walls'.
+constexpr double kHeldPlaneMaxDeviation = 0.04;
+constexpr double kHeldPlaneMinSpread = 0.3;
+constexpr int kHeldPlaneNeighbors = 8;
 /// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
 constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
@@ -90,6 +92,7 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
   registration::AssociationParams held = matcher_.association;
   held.plane_max_deviation = kHeldPlaneMaxDeviation;
   held.plane_min_spread = kHeldPlaneMinSpread;
+  held.neighbors = kHeldPlaneNeighbors;
   matcher_.held_association = held;
   selector_.distance = config.mapping.keyframe_dist;
   selector_.angle = config.mapping.keyframe_angle;

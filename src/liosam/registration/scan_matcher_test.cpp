@@ -1,4 +1,3 @@
-#include <cstdio>
 #include "liosam/registration/scan_matcher.hpp"
 
 #include <cmath>
@@ -162,24 +161,27 @@ TEST_F(CorridorRegistration, WeakTranslationIsTheAxisAndHoldingItKeepsTheGuessTh
 }
 
 // While the axis is held, pitch, roll and height are measured only against the chain of
-// keyframes, so the matcher takes MatcherParams::held_association (the odometry's: planes
-// within 5 cm, spread 0.2): LIO-SAM's 0.2 m test admits planes fitted across the floor-wall
-// junction, tilted between the floor's normal and the wall's, which biased the simulated
-// corridor's pitch and height by keyframe after keyframe.
+// keyframes, so the matcher takes MatcherParams::held_association (the odometry's: 8
+// neighbours within 4 cm, spread 0.3). LIO-SAM's 0.2 m test admits planes fitted across the
+// floor-wall junction, tilted between the floor's normal and the wall's, which biased the
+// simulated corridor's pitch and height keyframe after keyframe.
 TEST_F(CorridorRegistration, HeldScanMatchesNoPlaneAcrossTheFloorWallJunction) {
   AssociationParams strict;
-  strict.plane_max_deviation = 0.05;
-  strict.plane_min_spread = 0.2;
+  strict.plane_max_deviation = 0.04;
+  strict.plane_min_spread = 0.3;
+  strict.neighbors = 8;
   const auto tilted = [](const Correspondences& c) {
     int n = 0;
-    for (const PlaneCorrespondence& p : c.planes) n += std::abs(p.normal.z()) > 0.15 && std::abs(p.normal.z()) < 0.95;
+    for (const PlaneCorrespondence& p : c.planes)
+      n += std::abs(p.normal.z()) > 0.15 && std::abs(p.normal.z()) < 0.95;
     return n;
   };
-  const Correspondences loose = findCorrespondences(map, features.edges, features.planes, truth, {});
-  const Correspondences tight = findCorrespondences(map, features.edges, features.planes, truth, strict);
-  std::printf("tilted planes: loose %d of %zu, strict %d of %zu\n", tilted(loose), loose.planes.size(), tilted(tight), tight.planes.size());
-  EXPECT_GE(tilted(loose), 10);
-  EXPECT_LT(tilted(tight), 0.6 * tilted(loose));  // measured 99 -> 42
+  const Correspondences loose =
+      findCorrespondences(map, features.edges, features.planes, truth, {});
+  const Correspondences tight =
+      findCorrespondences(map, features.edges, features.planes, truth, strict);
+  EXPECT_GE(tilted(loose), 50);                  // measured 99 of 1772 planes
+  EXPECT_LE(tilted(tight), tilted(loose) / 20);  // measured 1 of 1480
 
   MatcherParams params;
   params.degeneracy_threshold = 0.0;
