@@ -111,11 +111,12 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
 }
 
 TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {
-  // The odometry maps the keyframes within 50 m besides the recent ones, which on this 75 m
-  // loop already registers the last scans to the first keyframes (end-to-end 0.007 m
-  // measured). To see what loop factors do, both runs map the 25 most recent keyframes only.
+  // With loop closure on, the odometry maps the 25 most recent keyframes only (loops
+  // reconnect older places; registration/sub_keyframes.cpp). LIO-odom alone also maps the
+  // keyframes within 50 m, which on this 75 m loop already registers the last scans to the
+  // first keyframes (end-to-end 0.007 m): the odometry compared here maps the recent ones.
   run("recent", /*loops=*/false, /*recent_map=*/true);
-  const nlohmann::json summary = run("loops", /*loops=*/true, /*recent_map=*/true);
+  const nlohmann::json summary = run("loops", /*loops=*/true);
   const eval::Result odom = evaluate("recent");
   const eval::Result sam = evaluate("loops");
   EXPECT_GE(summary["graph"]["loops"]["added"].get<int>(), 1);

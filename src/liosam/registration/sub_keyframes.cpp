@@ -9,7 +9,11 @@ SubKeyframeParams subKeyframeParamsFrom(const Config& config) {
   SubKeyframeParams params;
   params.recent = config.mapping.sub_keyframes;
   params.density = config.mapping.keyframe_density;
-  params.radius = config.mapping.search_radius;
+  // With loop closure on, places visited before are the loop factors' to reconnect: they
+  // correct the whole trajectory in the graph. Registered against its own old keyframes, the
+  // odometry closes the loop by itself in one between factor, and the graph then has no
+  // drift left to spread (full drive LIO-SAM ATE 0.165 -> 0.264 m, campus 0.045 -> 0.071 m).
+  params.radius = config.loop.enable ? 0.0 : config.mapping.search_radius;
   return params;
 }
 

@@ -27,6 +27,7 @@ struct SubKeyframeParams {
   double radius = 50.0;    // m, MappingConfig::search_radius; 0: only the recent ones
 };
 
+/// From the configuration; the spatial part only when loop closure is off (see the .cpp).
 SubKeyframeParams subKeyframeParamsFrom(const Config& config);
 
 class SubKeyframeIndex {

@@ -40,6 +40,17 @@ TEST(SubKeyframeIndex, ZeroRadiusKeepsOnlyTheRecentAndClearForgetsAll) {
   EXPECT_EQ(index.around(Eigen::Vector3d::Zero()), (std::vector<int>{0}));
 }
 
+TEST(SubKeyframeParams, SpatialPartOnlyWithoutLoopClosure) {
+  Config config;
+  config.mapping.sub_keyframes = 7;
+  config.mapping.search_radius = 30.0;
+  config.loop.enable = false;
+  EXPECT_EQ(subKeyframeParamsFrom(config).radius, 30.0);
+  EXPECT_EQ(subKeyframeParamsFrom(config).recent, 7);
+  config.loop.enable = true;
+  EXPECT_EQ(subKeyframeParamsFrom(config).radius, 0.0);
+}
+
 TEST(SubKeyframeIndex, RejectsBadParametersAndIdsOutOfOrder) {
   EXPECT_THROW(SubKeyframeIndex(params(0, 2.0, 50.0)), std::invalid_argument);
   EXPECT_THROW(SubKeyframeIndex(params(25, 0.0, 50.0)), std::invalid_argument);
