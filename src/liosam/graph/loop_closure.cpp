@@ -72,7 +72,6 @@ std::string LoopCounters::summary() const {
 
 LoopDetector::LoopDetector(const LoopClosureParams& params)
     : params_(params), scan_contexts_(params.scan_context_params) {
-  params_.map.max_keyframes = 0;
   params_.matcher.degeneracy_threshold = 0.0;
   params_.map.search_radius = std::max(params_.map.search_radius, params_.coarse_radius);
 }

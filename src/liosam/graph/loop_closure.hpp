@@ -86,7 +86,7 @@ struct LoopClosureParams {
   double information_scale = 0.08;
   InformationBounds bounds;
   registration::MatcherParams matcher;     // degeneracy_threshold is forced to 0
-  registration::LocalMapParams map;        // max_keyframes is forced to 0
+  registration::LocalMapParams map;
 };
 
 LoopClosureParams loopClosureParamsFrom(const Config& config);

@@ -216,7 +216,8 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
   // minutes (the simulator's full corridor diverged by a kilometre).
   if (matched >= matcher_.min_correspondences && reg.iterations > 0 && enoughFeatures(fe.features)) {
     const double factor_scale = std::pow(matcher_.point_sigma / kLidarPointSigma, 2);
-    if (reg.weak_translation.any() && matcher.hold_weak_translation) {
+    last_scan_held_ = reg.weak_translation.any() && matcher.hold_weak_translation;
+    if (last_scan_held_) {
       ++counters_.unconstrained_translation;
       spdlog::debug("t={:.3f}: {} translation direction(s) not measured by the scan; the IMU carries them",
                     scan.stamp, reg.weak_translation.count);
@@ -225,7 +226,6 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
       result.lidar_information = reg.information;
     }
     if (!reg.weak_translation.any()) ++fully_measured_scans_;
-    last_scan_held_ = reg.weak_translation.any() && matcher.hold_weak_translation;
     lidar = LidarMeasurement{reg.T_world_lidar, factor_scale * result.lidar_information};
     // Degeneracy (Zhang et al. 2016, LIO-SAM's threshold on the normal matrix): reported and
     // counted. The estimator weighs every direction by the registration's information, so

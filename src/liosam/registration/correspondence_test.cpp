@@ -47,9 +47,7 @@ TEST(Associator, ReusedNeighboursGiveExactlyWhatAFreshSearchGives) {
 
 TEST(Associator, MatchesTheLoamRules) {
   // Edge map: a vertical line of points; plane map: a horizontal grid.
-  LocalMapParams params;
-  params.max_keyframes = 0;
-  LocalMap map(params);
+  LocalMap map;
   PointCloud line, grid;
   for (int i = -10; i <= 10; ++i) line.emplace_back(2.f, 0.f, 0.25f * i);
   for (int i = -10; i <= 10; ++i) {
@@ -72,9 +70,7 @@ TEST(Associator, MatchesTheLoamRules) {
 TEST(Associator, NeighboursOnALineAreNoPlane) {
   // One lidar ring on flat ground: the 5 nearest map points of a ground point are collinear,
   // so a PCA "plane" through them could be tilted any way about the ring.
-  LocalMapParams params;
-  params.max_keyframes = 0;
-  LocalMap ring_map(params), two_rings(params);
+  LocalMap ring_map, two_rings;
   PointCloud ring, rings;
   for (int i = -10; i <= 10; ++i) {
     ring.emplace_back(0.2f * i, 5.f, -1.f);

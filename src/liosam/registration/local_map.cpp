@@ -9,18 +9,13 @@ LocalMapParams localMapParamsFrom(const Config& config) {
   LocalMapParams params;
   params.edge_leaf = config.features.mapping_corner_leaf;
   params.plane_leaf = config.features.mapping_surf_leaf;
-  params.max_keyframes = 0;  // which keyframes: SubKeyframeIndex (sub_keyframes.hpp)
   return params;
 }
 
 LocalMap::LocalMap(const LocalMapParams& params)
     : params_(params),
       edges_(params.edge_leaf, params.search_radius),
-      planes_(params.plane_leaf, params.search_radius) {
-  if (params.max_keyframes < 0) {
-    throw std::invalid_argument("LocalMap: max_keyframes must be >= 0");
-  }
-}
+      planes_(params.plane_leaf, params.search_radius) {}
 
 void LocalMap::addKeyframe(int id, const PointCloud& edges_world,
                            const PointCloud& planes_world) {
@@ -28,9 +23,6 @@ void LocalMap::addKeyframe(int id, const PointCloud& edges_world,
   edges_.add(id, edges_world);
   planes_.add(id, planes_world);
   order_.push_back(id);
-  while (params_.max_keyframes > 0 && static_cast<int>(order_.size()) > params_.max_keyframes) {
-    removeKeyframe(order_.front());
-  }
 }
 
 bool LocalMap::removeKeyframe(int id) {

@@ -4,8 +4,7 @@
 // one at a time at a cost proportional to their own size (which ones: SubKeyframeIndex); the
 // whole map is rebuilt only when the keyframe poses are corrected (loop closure, GPS).
 //
-// The same class serves loop closure: build a LocalMap with max_keyframes = 0 (unbounded)
-// from the ±m neighbours of a candidate and register the new keyframe to it with
+// The same class serves loop closure: build a LocalMap from the ±m neighbours of a candidate and register the new keyframe to it with
 // registerScan (scan_matcher.hpp).
 #include <deque>
 #include <vector>
@@ -20,7 +19,6 @@ struct LocalMapParams {
   double edge_leaf = 0.2;      // m (FeatureConfig::mapping_corner_leaf)
   double plane_leaf = 0.4;     // m (FeatureConfig::mapping_surf_leaf)
   double search_radius = 1.0;  // m, knn is exact within it (>= max_neighbor_distance)
-  int max_keyframes = 25;      // oldest dropped beyond it; 0 = no limit
 };
 
 /// The leaves from the configuration, no keyframe limit (the odometry picks the keyframes
@@ -38,8 +36,7 @@ class LocalMap {
  public:
   explicit LocalMap(const LocalMapParams& params = {});
 
-  /// Adds a keyframe (its id must be new; else std::invalid_argument), then drops the oldest
-  /// keyframes (in order of addition) while there are more than max_keyframes.
+  /// Adds a keyframe (its id must be new; else std::invalid_argument).
   void addKeyframe(int id, const PointCloud& edges_world, const PointCloud& planes_world);
   void addKeyframe(const KeyframeFeatures& keyframe) {
     addKeyframe(keyframe.id, keyframe.edges_world, keyframe.planes_world);

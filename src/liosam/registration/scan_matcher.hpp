@@ -9,11 +9,11 @@
 // (degeneracy.hpp, applied to the unweighted sum J^T J). Stops when |dp| and |dtheta| are below the tolerances (converged) or
 // after max_iterations; gives up (converged = false, pose of the last successful step) when
 // fewer than min_correspondences are found.
+#include <optional>
+
 #include "liosam/core/config.hpp"
 #include "liosam/core/types.hpp"
 #include "liosam/registration/correspondence.hpp"
-#include <optional>
-
 #include "liosam/registration/degeneracy.hpp"
 #include "liosam/registration/local_map.hpp"
 

@@ -98,9 +98,7 @@ TEST_F(StreetRegistration, LoopClosureMapFromGivenKeyframes) {
     const test_scene::Features f = test_scene::scan(*scene_, T, 1000u + id);
     neighbours.push_back({id, transformCloud(f.edges, T), transformCloud(f.planes, T)});
   }
-  LocalMapParams params;
-  params.max_keyframes = 0;
-  LocalMap loop_map(params);
+  LocalMap loop_map;
   for (const KeyframeFeatures& kf : neighbours) loop_map.addKeyframe(kf);
   EXPECT_EQ(loop_map.keyframeIds().size(), 25u);
   const Pose revisit = test_scene::poseAlong(12.6);

@@ -121,14 +121,13 @@ TEST(VoxelMap, RejectsDuplicateIdsAndBadArguments) {
   EXPECT_THROW(VoxelMap(0.0, 1.0), std::invalid_argument);
 }
 
-TEST(LocalMap, KeepsTheMostRecentKeyframes) {
-  LocalMapParams params;
-  params.max_keyframes = 3;
-  LocalMap map(params);
-  LocalMap reference(params);
+TEST(LocalMap, RemovingKeyframesLeavesTheMapOfTheOthers) {
+  LocalMap map;
+  LocalMap reference;
   for (int id = 0; id < 6; ++id) {
     map.addKeyframe(id, randomCloud(300 + id, 300, 3.f), randomCloud(400 + id, 1000, 3.f));
   }
+  for (int id = 0; id < 3; ++id) EXPECT_TRUE(map.removeKeyframe(id));
   EXPECT_EQ(map.keyframeIds(), (std::deque<int>{3, 4, 5}));
   EXPECT_FALSE(map.contains(2));
   for (int id = 3; id < 6; ++id) {
