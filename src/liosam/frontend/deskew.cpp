@@ -8,7 +8,10 @@
 namespace liosam::frontend {
 namespace {
 
-constexpr double kSmallAngle = 1e-9;    // below this slerp falls back to normalized lerp
+// Below this slerp angle (half the rotation between the samples; IMU samples 5 ms apart
+// turning at up to 4 rad/s) a normalized lerp is used: it departs from slerp by at most
+// 3.2e-8 rad of rotation (1.6 um at 50 m) and needs no sin/cos per point.
+constexpr double kNlerpMaxAngle = 0.01;
 constexpr double kMaxSegmentAngle = 0.5;  // rad per constant-velocity sample segment
 
 /// Position of t on segment k of `times` (extrapolating at both ends).
@@ -20,9 +23,10 @@ std::size_t segmentOf(const std::vector<double>& times, double t) {
 
 /// slerp(q0, q1, a) for the segment's angle (extrapolates for a outside [0, 1]); one
 /// sin/cos pair: sin((1 - a) angle) = sin(angle) cos(a angle) - cos(angle) sin(a angle).
+/// Normalized lerp for small angles (kNlerpMaxAngle).
 Quat slerpWithAngle(const Quat& q0, const Quat& q1, double angle, double inv_sin, double cot,
                     double a) {
-  if (angle < kSmallAngle) {
+  if (angle < kNlerpMaxAngle) {
     return Quat(q0.coeffs() + a * (q1.coeffs() - q0.coeffs())).normalized();
   }
   const double s = std::sin(a * angle);
@@ -43,8 +47,8 @@ Pose poseAt(const std::vector<double>& t, const std::vector<Quat>& q,
   Quat q1 = q[k + 1];
   if (q[k].coeffs().dot(q1.coeffs()) < 0.0) q1.coeffs() = -q1.coeffs();
   const double angle = slerpAngle(q[k], q1);
-  const double inv_sin = angle < kSmallAngle ? 0.0 : 1.0 / std::sin(angle);
-  const double cot = angle < kSmallAngle ? 0.0 : std::cos(angle) * inv_sin;
+  const double inv_sin = angle < kNlerpMaxAngle ? 0.0 : 1.0 / std::sin(angle);
+  const double cot = angle < kNlerpMaxAngle ? 0.0 : std::cos(angle) * inv_sin;
   Pose pose = Pose::Identity();
   pose.linear() = slerpWithAngle(q[k], q1, angle, inv_sin, cot, a).toRotationMatrix();
   pose.translation() = p[k] + a * (p[k + 1] - p[k]);
@@ -64,9 +68,9 @@ void setSamples(ScanMotion* motion, const std::vector<Pose>& poses) {
   for (std::size_t k = 0; k + 1 < motion->q.size(); ++k) {
     const double angle = slerpAngle(motion->q[k], motion->q[k + 1]);
     motion->angle.push_back(angle);
-    const double inv_sin = angle < kSmallAngle ? 0.0 : 1.0 / std::sin(angle);
+    const double inv_sin = angle < kNlerpMaxAngle ? 0.0 : 1.0 / std::sin(angle);
     motion->inv_sin.push_back(inv_sin);
-    motion->cot.push_back(angle < kSmallAngle ? 0.0 : std::cos(angle) * inv_sin);
+    motion->cot.push_back(angle < kNlerpMaxAngle ? 0.0 : std::cos(angle) * inv_sin);
   }
 }
 

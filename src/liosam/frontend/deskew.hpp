@@ -5,7 +5,7 @@
 //   T_world_lidar(t) = T_world_imu(t) * T_imu_lidar
 //   p_end = T_world_lidar(t_end)^-1 * T_world_lidar(t_i) * p_i
 // The motion comes from the IMU-propagated trajectory (T_world_imu samples, interpolated
-// with slerp + linear translation) or, when the IMU does not cover the scan, from a
+// with slerp, normalized lerp below 0.01 rad, + linear translation) or, when the IMU does not cover the scan, from a
 // constant body twist estimated from the previous two scan poses.
 // Times here are seconds relative to the scan stamp (double).
 #include <optional>
@@ -37,8 +37,8 @@ struct ScanMotion {
   std::vector<Quat> q;     // rotation of T_lidarEnd_imu(t_k), same hemisphere as q[k-1]
   std::vector<Vec3> p;     // translation of T_lidarEnd_imu(t_k)
   std::vector<double> angle;    // slerp angle of segment k (q[k] -> q[k+1]), radians
-  std::vector<double> inv_sin;  // 1 / sin(angle[k]), 0 for a (near) zero angle
-  std::vector<double> cot;      // cos(angle[k]) / sin(angle[k]), 0 for a (near) zero angle
+  std::vector<double> inv_sin;  // 1 / sin(angle[k]), 0 where a normalized lerp is used
+  std::vector<double> cot;      // cos(angle[k]) / sin(angle[k]), 0 where a normalized lerp is used
   Pose T_imu_lidar = Pose::Identity();
 };
 

@@ -53,6 +53,28 @@ TEST(Deskew, InterpolatesRotationBySlerpAndTranslationLinearly) {
   EXPECT_TRUE(lidarEndFromLidarAt(*motion, 0.5).matrix().isApprox(expected.matrix(), 1e-12));
 }
 
+TEST(Deskew, BetweenSamplesDepartsFromSlerpByLessThanTheNlerpBound) {
+  // Samples 5 ms apart turning at up to 4 rad/s (slerp half-angles up to 0.01 rad): the
+  // normalized lerp between them stays within 3.2e-8 rad of slerp; faster turns use slerp.
+  for (double rate : {0.5, 3.9, 4.1, 30.0}) {
+    const Pose end = makePose(Vec3(0.0, 0.6, 0.8) * (rate * 0.005), Vec3(0.01, 0.0, 0.0));
+    const Trajectory trajectory = {{0.0, Pose::Identity()}, {0.005, end}};
+    const auto motion = motionFromTrajectory(trajectory, Pose::Identity(), 0.005, -0.005, 0.0, 0.0);
+    ASSERT_TRUE(motion);
+    const Quat q0 = Quat(end.rotation()).conjugate();  // T_end_imu at the first sample
+    for (double a : {0.1, 0.25, 0.5, 0.8}) {
+      const Quat exact = q0.slerp(a, Quat::Identity());
+      const Mat3 R = lidarEndFromLidarAt(*motion, -0.005 * (1.0 - a)).rotation();
+      const double error = so3::log(Quat(exact.conjugate() * Quat(R))).norm();
+      EXPECT_LT(error, rate < 4.0 ? 3.3e-8 : 1e-12) << rate << " " << a;
+      const Vec3 p(50.0, 0.0, 0.0);
+      const Vec3 point_error = toScanEnd(*motion, -0.005 * (1.0 - a), p) -
+                               lidarEndFromLidarAt(*motion, -0.005 * (1.0 - a)) * p;
+      EXPECT_LT(point_error.norm(), 1e-9);
+    }
+  }
+}
+
 TEST(Deskew, TrajectoryMustCoverTheScan) {
   const Trajectory trajectory = sampledTrajectory(10.0, 10.08, 0.005);
   EXPECT_FALSE(motionFromTrajectory(trajectory, kImuLidar, 10.0, 0.0, 0.1, 0.005));
