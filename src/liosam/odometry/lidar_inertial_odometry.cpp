@@ -58,6 +58,15 @@ constexpr double kReleaseMargin = 2.0;
 constexpr double kHeldPlaneMaxDeviation = 0.04;
 constexpr double kHeldPlaneMinSpread = 0.3;
 constexpr int kHeldPlaneNeighbors = 8;
+/// The registration stops when a step is below LIO-SAM's convergence test (0.05 cm and
+/// 0.05 deg; MatcherParams' defaults, 1e-4 m and 1e-4 rad, are kept for loop verification).
+/// Measured against the defaults (LIO-SAM-style LIO-odom, simulator): Gauss-Newton
+/// iterations per scan campus 3.02 -> 2.15, drive 3.70 -> 2.54, park (600 s) 10.3 -> 6.3;
+/// ATE / end-to-end campus 0.0685 / 0.0611 -> 0.0696 / 0.0621 m, drive 0.2105 / 0.1639 ->
+/// 0.2097 / 0.1653, park 600 s 0.906 / 3.10 -> 0.827 / 3.19: the last 0.4 mm of a step is
+/// below the scan's own noise.
+constexpr double kTranslationTolerance = 5e-4;   // m
+constexpr double kRotationTolerance = 8.7e-4;    // rad
 /// LIO-SAM's eigenvalue threshold on the registration's normal matrix.
 constexpr double kDegeneracyThreshold = 100.0;
 /// A solved state this far (m) from its own IMU prediction is a failure.
@@ -88,6 +97,8 @@ LidarInertialOdometry::LidarInertialOdometry(const Config& config)
       sub_keyframes_(registration::subKeyframeParamsFrom(config)),
       matcher_(registration::matcherParamsFrom(config)) {
   matcher_.degeneracy_threshold = 0.0;  // soft handling of degeneracy, see processScan
+  matcher_.translation_tolerance = kTranslationTolerance;
+  matcher_.rotation_tolerance = kRotationTolerance;
   matcher_.weak_translation_per_correspondence = kWeakTranslationPerCorrespondence;
   registration::AssociationParams held = matcher_.association;
   held.plane_max_deviation = kHeldPlaneMaxDeviation;
