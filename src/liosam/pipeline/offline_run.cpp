@@ -85,6 +85,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     }
   };
   bool interrupted = false;
+  bool cut = false;  // --duration reached: scans still waiting for IMU past the cut are dropped
   double stream_time = 0.0;
   // The front end's motion-free part of the next scans runs ahead on the reading thread:
   // a pure function of each scan, so the run's result does not depend on the timing.
@@ -95,7 +96,10 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
       break;
     }
     stream_time = message->stamp - bag_start;
-    if (options.max_duration > 0.0 && stream_time > options.max_duration) break;
+    if (options.max_duration > 0.0 && stream_time > options.max_duration) {
+      cut = true;
+      break;
+    }
     if (auto* imu = std::get_if<ImuSample>(&message->data)) {
       lio.addImu(*imu);
     } else if (auto* scan = std::get_if<frontend::PreparedScan>(&message->data)) {
@@ -108,7 +112,9 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     if (lio.extrinsicError()) break;  // what follows would fuse a lidar and an IMU that disagree
   }
   reader.stop();
-  if (!interrupted && !lio.extrinsicError()) consume(lio.process(/*flush=*/true));
+  // At the end of the bag the last scans are processed with the IMU there is; at a cut
+  // (--duration) they would be predicted from IMU samples held past the cut instead.
+  if (!interrupted && !cut && !lio.extrinsicError()) consume(lio.process(/*flush=*/true));
   progress.finish(progressText(stats, lio));
   outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
   outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph(),

@@ -3,6 +3,7 @@
 // loop closures must remove the odometry's drift (paper Table II: LIO-odom vs LIO-SAM).
 #include "liosam/pipeline/offline_run.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
 #include <unistd.h>
@@ -108,6 +109,21 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
                         "map_edges.pcd", "map_planes.pcd", "map_cloud.pcd", "graph.g2o",
                         "summary.json"})
     EXPECT_TRUE(std::filesystem::exists(dir_ + "/run1/" + f)) << f;
+}
+
+TEST_F(OfflineRunTest, ADurationCutProcessesOnlyTheScansItsImuCovers) {
+  // The scans still waiting for IMU at the cut are dropped, not predicted from the last
+  // sample held over their sweep: the cut run is the whole run's beginning, byte for byte.
+  const auto configure = [](Config& c) {
+    c.gps.enable = false;
+    c.loop.enable = false;
+  };
+  test::runRecording(dir_, bag_, "whole", configure);
+  test::runRecording(dir_, bag_, "cut", configure, 30.0);  // while moving
+  const std::string whole = test::readFile(dir_ + "/whole/trajectory_online.tum");
+  const std::string cut = test::readFile(dir_ + "/cut/trajectory_online.tum");
+  ASSERT_GT(std::count(cut.begin(), cut.end(), '\n'), 280);
+  EXPECT_EQ(cut, whole.substr(0, cut.size()));
 }
 
 TEST_F(OfflineRunTest, LoopClosuresRemoveTheDriftOfTheOdometry) {

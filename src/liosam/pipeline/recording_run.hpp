@@ -13,14 +13,17 @@
 namespace liosam::pipeline::test {
 
 /// runBag, quiet, over `bag` with `dir`/sim/params.yaml (after `configure`, e.g. to switch
-/// GPS or loops), outputs in `dir`/`out`; returns the run summary.
+/// GPS or loops), outputs in `dir`/`out`, the first `max_duration` s (0: all); returns the
+/// run summary.
 inline nlohmann::json runRecording(const std::string& dir, const std::string& bag,
                                    const std::string& out,
-                                   const std::function<void(Config&)>& configure = {}) {
+                                   const std::function<void(Config&)>& configure = {},
+                                   double max_duration = 0.0) {
   RunOptions options;
   options.bag = bag;
   options.out_dir = dir + "/" + out;
   options.quiet = true;
+  options.max_duration = max_duration;
   Config config = loadConfig(dir + "/sim/params.yaml");
   if (configure) configure(config);
   return runBag(config, options);
