@@ -16,20 +16,26 @@ void forEachRing(const ProjectedScan& scan, const F& f) {
   tbb::parallel_for(0, scan.rows, [&](int r) { f(Ring{scan.row_begin[r], scan.row_begin[r + 1]}); });
 }
 
-/// For each point of the ring (index from ring.begin), how many points follow it in
-/// `direction` (+1 or -1) along the loop without a column gap of occlusion_max_column_gap or
-/// more between consecutive ones, at most `cap` (< ring size).
-std::vector<std::uint8_t> linkedAlong(const ProjectedScan& scan, const Ring& ring,
-                                      const SmoothnessParams& params, int cap, int direction) {
+/// linked[k]: point k of the ring (index from ring.begin) and the one after it along the
+/// loop are neighbours (column gap below occlusion_max_column_gap).
+std::vector<std::uint8_t> linkedPairs(const ProjectedScan& scan, const Ring& ring,
+                                      const SmoothnessParams& params) {
   const int n = ring.size();
   const auto& pts = scan.points;
-  // linked[k]: point k and the one after it along the loop are neighbours.
   std::vector<std::uint8_t> linked(n);
   for (int k = 0; k < n; ++k) {
     const int next = k + 1 < n ? k + 1 : 0;
     linked[k] = columnGap(pts[ring.begin + k].column, pts[ring.begin + next].column,
                           scan.columns) < params.occlusion_max_column_gap;
   }
+  return linked;
+}
+
+/// For each point of the ring, how many points follow it in `direction` (+1 or -1) along
+/// the loop without a break in `linked` (linkedPairs), at most `cap` (< ring size).
+std::vector<std::uint8_t> linkedAlong(const std::vector<std::uint8_t>& linked, int cap,
+                                      int direction) {
+  const int n = static_cast<int>(linked.size());
   // Twice around the loop against the direction, so that runs crossing the ring's start
   // are complete (cap < n).
   std::vector<std::uint8_t> run(n, 0);
@@ -74,16 +80,21 @@ std::vector<float> ringCurvature(const ProjectedScan& scan, const SmoothnessPara
   std::vector<float> curvature(pts.size(), -1.f);
   forEachRing(scan, [&](const Ring& ring) {
     if (ring.size() < 2 * w + 1) return;
-    const std::vector<std::uint8_t> ahead = linkedAlong(scan, ring, params, w, 1);
-    const std::vector<std::uint8_t> behind = linkedAlong(scan, ring, params, w, -1);
+    const std::vector<std::uint8_t> linked = linkedPairs(scan, ring, params);
+    const std::vector<std::uint8_t> ahead = linkedAlong(linked, w, 1);
+    const std::vector<std::uint8_t> behind = linkedAlong(linked, w, -1);
     for (int i = ring.begin; i < ring.end; ++i) {
       // The window stops at a column gap; both sides then use as many points as the
       // shorter one has, and the sum is scaled to a full window.
       const int m = std::min(behind[i - ring.begin], ahead[i - ring.begin]);
       if (m == 0) continue;
       double sum = -2.0 * m * pts[i].range;
-      for (int j = 1; j <= m; ++j) {
-        sum += static_cast<double>(pts[ring.step(i, -j)].range) + pts[ring.step(i, j)].range;
+      if (i - m >= ring.begin && i + m < ring.end) {  // no wrap: the same sums, unchecked
+        for (int j = 1; j <= m; ++j) sum += static_cast<double>(pts[i - j].range) + pts[i + j].range;
+      } else {
+        for (int j = 1; j <= m; ++j) {
+          sum += static_cast<double>(pts[ring.step(i, -j)].range) + pts[ring.step(i, j)].range;
+        }
       }
       sum *= static_cast<double>(w) / m;
       curvature[i] = static_cast<float>(sum * sum);
