@@ -8,6 +8,7 @@ packages=(
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
   libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev libvisualization-msgs-dev libstd-srvs-dev
   python3-rosmaster python3-rosbag python3-rosparam python3-roslaunch rosout
+  python3-nav-msgs python3-sensor-msgs python3-tf2-msgs python3-std-srvs python3-yaml
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
 )
