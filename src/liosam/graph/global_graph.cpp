@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "liosam/core/so3.hpp"
+#include "liosam/graph/between_factor.hpp"
 #include "liosam/graph/graph_export.hpp"
 
 namespace liosam::graph {
@@ -244,6 +245,19 @@ bool GlobalGraph::processLoops(const std::vector<odometry::Keyframe>& keyframes)
   spdlog::debug("loop {} -> {} ({}, fitness {:.3f} m, {} matches)", loop->match, loop->query,
                 loop->source == LoopSource::Distance ? "distance" : "scan context", loop->fitness,
                 loop->correspondences);
+  // One new factor moves the solution by no more than its own error at the estimate: below
+  // the correction thresholds no keyframe would be corrected, so the factor waits in the
+  // graph for the next solve. On repeated laps nearly every loop agrees (a 45-minute drive:
+  // 2380 loops, each a full re-solve of up to 21,000 keyframes, held the run at 1x real time).
+  const Vector6d e = BetweenFactor::error(loop->T_match_query,
+                                          poses_[static_cast<std::size_t>(loop->match)],
+                                          poses_[static_cast<std::size_t>(loop->query)]);
+  if (e.head<3>().norm() < params_.correction_translation &&
+      e.tail<3>().norm() < params_.correction_rotation) {
+    ++counters_.loops_agreeing;
+    unsolved_loops_ = true;
+    return false;
+  }
   return true;
 }
 
@@ -259,8 +273,17 @@ bool GlobalGraph::update(const std::vector<odometry::Keyframe>& keyframes) {
   if (params_.gps_enable) solve = processGps(stream_time) || solve;
   if (params_.loop_enable) solve = processLoops(keyframes) || solve;
   if (!solve) return false;
+  return solveAndReport();
+}
 
+bool GlobalGraph::solvePending() {
+  if (!unsolved_loops_) return false;
+  return solveAndReport();
+}
+
+bool GlobalGraph::solveAndReport() {
   const SolveReport report = graph_.optimize();
+  unsolved_loops_ = false;
   ++counters_.solves;
   if (!report.usable) {
     spdlog::warn("graph: solve failed at t={:.3f}; keeping the previous estimate", times_.back());

@@ -82,6 +82,9 @@ GlobalGraphParams globalGraphParamsFrom(const Config& config);
 struct GraphCounters {
   std::size_t keyframes = 0;
   std::size_t solves = 0;       // full re-solves
+  /// Loop factors added without a re-solve: the graph already agreed with them to within
+  /// the correction thresholds (repeated laps of the same streets).
+  std::size_t loops_agreeing = 0;
   std::size_t corrections = 0;  // update() calls that returned true
   GpsCounters gps;
   std::size_t gps_pending = 0;  // fixes matched to keyframes, waiting for the alignment
@@ -98,6 +101,9 @@ class GlobalGraph {
   /// See the header comment. Throws std::invalid_argument when the keyframe ids are not
   /// 0, 1, 2, ... or the list is shorter than the keyframes already added.
   bool update(const std::vector<odometry::Keyframe>& keyframes);
+  /// Solves if loop factors were added without a solve (loops_agreeing) since the last one,
+  /// e.g. at the end of a run; returns true when that corrected a keyframe, as update().
+  bool solvePending();
 
   /// Corrected T_world_imu of every keyframe added so far.
   const std::vector<Pose>& poses() const { return poses_; }
@@ -111,6 +117,9 @@ class GlobalGraph {
   const PoseGraph& poseGraph() const { return graph_; }
 
  private:
+  /// Optimizes the whole graph and reports whether a keyframe moved (update()).
+  bool solveAndReport();
+  bool unsolved_loops_ = false;  // loop factors added since the last solve
   void addKeyframe(const std::vector<odometry::Keyframe>& keyframes, std::size_t index);
   /// GPS factors for keyframes whose fixes are in; returns whether one was added.
   bool processGps(double stream_time);

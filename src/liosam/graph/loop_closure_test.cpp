@@ -178,5 +178,32 @@ TEST(LoopClosure, GlobalGraphClosesTheLoopDeterministically) {
     ASSERT_TRUE(again.poses[i].matrix() == run.poses[i].matrix()) << "keyframe " << i;
 }
 
+TEST(LoopClosure, LoopsThatAgreeWithTheGraphWaitForTheNextSolve) {
+  // Odometry without drift: every loop agrees with the chain to within the correction
+  // thresholds, so none triggers a re-solve; solvePending() takes them all in one.
+  const auto& sim = test_sim::campusLoop();
+  Config config;
+  config.gps.enable = false;
+  config.loop.frequency = 0.0;
+  GlobalGraph graph(config);
+  std::vector<odometry::Keyframe> seen;
+  for (const odometry::Keyframe& kf : sim.keyframes) {
+    seen.push_back(kf);
+    EXPECT_FALSE(graph.update(seen));
+  }
+  const GraphCounters c = graph.counters();
+  EXPECT_GT(c.loops.accepted, 5u);
+  EXPECT_EQ(c.loops_agreeing, c.loops.accepted);
+  EXPECT_EQ(c.solves, 0u);
+  EXPECT_FALSE(graph.solvePending());  // solved, nothing moved beyond the thresholds
+  EXPECT_EQ(graph.counters().solves, 1u);
+  EXPECT_FALSE(graph.solvePending());  // nothing left
+  EXPECT_EQ(graph.counters().solves, 1u);
+  // With drift the first loops disagree and are solved at once (GlobalGraphClosesTheLoop...).
+  const GraphRun drifting = runGraph(drifted(sim.keyframes, 0.001, 0.01));
+  EXPECT_GT(drifting.counters.solves, 0u);
+  EXPECT_LT(drifting.counters.loops_agreeing, drifting.counters.loops.accepted);
+}
+
 }  // namespace
 }  // namespace liosam::graph

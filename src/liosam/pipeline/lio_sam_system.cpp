@@ -39,7 +39,14 @@ std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
     results.push_back(std::move(result));
   }
   // The newest keyframe's GPS fix may have come after it: a last look at the end.
-  if (flush && !odometry_.keyframes().empty()) updateGraph();
+  if (flush && !odometry_.keyframes().empty()) {
+    updateGraph();
+    // Loops that agreed with the graph were added without a solve: the final estimate has them.
+    if (graph_.solvePending()) {
+      odometry_.correctKeyframes(graph_.poses());
+      ++corrections_;
+    }
+  }
   return results;
 }
 

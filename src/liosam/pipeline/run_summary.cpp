@@ -94,6 +94,7 @@ nlohmann::json graphCountersToJson(const graph::GraphCounters& c) {
     loop_rejected[graph::toString(static_cast<graph::LoopRejection>(i))] = c.loops.rejected[i];
   return {{"keyframes", c.keyframes},
           {"solves", c.solves},
+          {"loops_agreeing", c.loops_agreeing},
           {"corrections", c.corrections},
           {"gps",
            {{"received", c.gps.received},
