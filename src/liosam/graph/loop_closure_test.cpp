@@ -137,12 +137,17 @@ struct GraphRun {
   std::size_t edges = 0;
 };
 
-GraphRun runGraph(const std::vector<Pose>& odom) {
-  const auto& sim = test_sim::campusLoop();
+/// Loops on and searched at every keyframe, GPS off.
+Config loopsAtEveryKeyframe() {
   Config config;
   config.gps.enable = false;
   config.loop.frequency = 0.0;
-  GlobalGraph graph(config);
+  return config;
+}
+
+GraphRun runGraph(const std::vector<Pose>& odom) {
+  const auto& sim = test_sim::campusLoop();
+  GlobalGraph graph(loopsAtEveryKeyframe());
   std::vector<odometry::Keyframe> seen;
   Pose correction = Pose::Identity();
   for (std::size_t i = 0; i < sim.keyframes.size(); ++i) {
@@ -182,10 +187,7 @@ TEST(LoopClosure, LoopsThatAgreeWithTheGraphWaitForTheNextSolve) {
   // Odometry without drift: every loop agrees with the chain to within the correction
   // thresholds, so none triggers a re-solve; solvePending() takes them all in one.
   const auto& sim = test_sim::campusLoop();
-  Config config;
-  config.gps.enable = false;
-  config.loop.frequency = 0.0;
-  GlobalGraph graph(config);
+  GlobalGraph graph(loopsAtEveryKeyframe());
   std::vector<odometry::Keyframe> seen;
   for (const odometry::Keyframe& kf : sim.keyframes) {
     seen.push_back(kf);
