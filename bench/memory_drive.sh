@@ -51,6 +51,7 @@ esac
 { cat "$sim/params.yaml"; printf '  gpsEnableFlag: %s\n  loopClosureEnableFlag: %s\n' "$flags" "$flags"; } >"$config"
 
 out="$work/run_$mode"
+rm -rf "$out"  # a previous run's trajectory would be sampled as this one's progress
 samples="$work/rss_$mode.log"
 : >"$samples"
 "$liosam" run --bag "$bag" --config "$config" --out "$out" --duration $((minutes * 60)) --quiet &
