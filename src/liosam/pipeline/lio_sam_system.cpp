@@ -39,19 +39,15 @@ std::vector<odometry::ScanResult> LioSamSystem::process(bool flush) {
     results.push_back(std::move(result));
   }
   // The newest keyframe's GPS fix may have come after it: a last look at the end.
-  if (flush && !odometry_.keyframes().empty()) {
-    updateGraph();
-    // Loops that agreed with the graph were added without a solve: the final estimate has them.
-    if (graph_.solvePending()) {
-      odometry_.correctKeyframes(graph_.poses());
-      ++corrections_;
-    }
-  }
+  if (flush && !odometry_.keyframes().empty()) updateGraph(/*final=*/true);
   return results;
 }
 
-void LioSamSystem::updateGraph() {
-  if (!graph_.update(odometry_.keyframes())) return;
+void LioSamSystem::updateGraph(bool final) {
+  bool moved = graph_.update(odometry_.keyframes());
+  // Loops that agreed with the graph were added without a solve: the final estimate has them.
+  if (final) moved = graph_.solvePending() || moved;
+  if (!moved) return;
   odometry_.correctKeyframes(graph_.poses());
   extrinsic_check_.restart();
   ++corrections_;

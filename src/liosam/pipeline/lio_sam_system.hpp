@@ -60,7 +60,8 @@ class LioSamSystem {
 
  private:
   /// The graph takes the new keyframes (and GPS, loops); a correction goes to the odometry.
-  void updateGraph();
+  /// `final`: the end of the stream, where loop factors still unsolved are solved.
+  void updateGraph(bool final = false);
 
   Config config_;
   odometry::LidarInertialOdometry odometry_;
