@@ -5,8 +5,8 @@
 //   T_world_lidar(t) = T_world_imu(t) * T_imu_lidar
 //   p_end = T_world_lidar(t_end)^-1 * T_world_lidar(t_i) * p_i
 // The motion comes from the IMU-propagated trajectory (T_world_imu samples, interpolated
-// with slerp, normalized lerp below 0.01 rad, + linear translation) or, when the IMU does not cover the scan, from a
-// constant body twist estimated from the previous two scan poses.
+// with slerp, normalized lerp below 0.01 rad, + linear translation) or, when the IMU does
+// not cover the scan, from a constant body twist estimated from the previous two scan poses.
 // Times here are seconds relative to the scan stamp (double).
 #include <optional>
 #include <vector>

@@ -60,13 +60,18 @@ class OfflineRunTest : public ::testing::Test {
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   /// LIO-odom (GPS and loops off) unless `loops`; `recent_map`: the odometry's local map
-  /// holds only the most recent keyframes (no spatial sub-keyframes).
-  static nlohmann::json run(const std::string& out, bool loops = false, bool recent_map = false) {
-    return test::runRecording(dir_, bag_, out, [&](Config& c) {
-      c.gps.enable = false;
-      c.loop.enable = loops;
-      if (recent_map) c.mapping.search_radius = 0.0;
-    });
+  /// holds only the most recent keyframes (no spatial sub-keyframes); the first
+  /// `max_duration` s (0: all).
+  static nlohmann::json run(const std::string& out, bool loops = false, bool recent_map = false,
+                            double max_duration = 0.0) {
+    return test::runRecording(
+        dir_, bag_, out,
+        [&](Config& c) {
+          c.gps.enable = false;
+          c.loop.enable = loops;
+          if (recent_map) c.mapping.search_radius = 0.0;
+        },
+        max_duration);
   }
   static eval::Result evaluate(const std::string& out) { return test::evaluateRun(dir_, out); }
   static std::string dir_, bag_;
@@ -114,12 +119,8 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
 TEST_F(OfflineRunTest, ADurationCutProcessesOnlyTheScansItsImuCovers) {
   // The scans still waiting for IMU at the cut are dropped, not predicted from the last
   // sample held over their sweep: the cut run is the whole run's beginning, byte for byte.
-  const auto configure = [](Config& c) {
-    c.gps.enable = false;
-    c.loop.enable = false;
-  };
-  test::runRecording(dir_, bag_, "whole", configure);
-  test::runRecording(dir_, bag_, "cut", configure, 30.0);  // while moving
+  run("whole");
+  run("cut", /*loops=*/false, /*recent_map=*/false, /*max_duration=*/30.0);  // while moving
   const std::string whole = test::readFile(dir_ + "/whole/trajectory_online.tum");
   const std::string cut = test::readFile(dir_ + "/cut/trajectory_online.tum");
   ASSERT_GT(std::count(cut.begin(), cut.end(), '\n'), 280);
