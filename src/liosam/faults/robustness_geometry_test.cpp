@@ -1,6 +1,7 @@
 // Hard geometry and motion for the lidar-inertial odometry, on scenarios simulated in memory
 // (odometry/sim_run.hpp: the truth, biases included, at every scan): standing still for a
-// minute, an open field with nothing but the ground, and a start while moving. Bounds are
+// minute, an open field with nothing but the ground, a featureless corridor, and a start
+// while moving. Bounds are
 // the measured values (in each test's comment) with about 2x margin.
 #include <algorithm>
 #include <cmath>
@@ -102,6 +103,26 @@ TEST(GeometryFaults, StartingWhileMovingInitializesAndTracks) {
   EXPECT_EQ(run.counters.imu_only, 0u);
   EXPECT_LT(run.maxPositionError(), 0.25);
   EXPECT_LT(maxRotationErrorDeg(run), 0.3);
+}
+
+// The corridor scenario at a quarter of its size: 10 m of campus, 37.5 m between two
+// featureless walls, then out again (61 m in 48 s). Inside, no scan measures the translation
+// along the corridor; the scans say so and the IMU carries that direction. The run must not
+// restart, drop to the IMU alone or diverge. Measured: 477 of 478 scans degenerate, 179 with
+// a translation direction left to the IMU, max position error 0.465 m (0.05 m before the
+// corridor, growing along its axis inside it to 0.37 m, then no longer growing), rotation
+// error 0.375 deg. Cost: ~17 s.
+TEST(GeometryFaults, DegenerateCorridorIsCountedAndCarriedByTheImu) {
+  sim::ScenarioOptions options;
+  options.name = "corridor";
+  options.scale = 0.25;
+  const SimRun run = odometry::test::runScenario(options);
+  ASSERT_GT(run.scans.size(), 470u);
+  EXPECT_GT(run.counters.unconstrained_translation, 90u);
+  EXPECT_EQ(run.counters.reinitializations, 0u);
+  EXPECT_EQ(run.counters.imu_only, 0u);
+  EXPECT_LT(run.maxPositionError(), 0.93);
+  EXPECT_LT(maxRotationErrorDeg(run), 0.75);
 }
 
 }  // namespace
