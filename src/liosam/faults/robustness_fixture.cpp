@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "liosam/faults/bag_rewrite.hpp"
+#include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/pcd_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
 #include "liosam/pipeline/offline_run.hpp"
@@ -135,6 +136,15 @@ std::string nonFiniteOutput(const std::string& dir) {
     if (p.extension() == ".pcd") {
       for (const MapPoint& q : readPcd(p.string()))
         if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) return p.string();
+      continue;
+    }
+    if (p.extension() == ".bin") {  // keyframe_clouds.bin
+      KeyframeCloudReader reader(p.string());
+      KeyframeCloud cloud;
+      while (reader.next(&cloud))
+        for (const Eigen::Vector3f& q : cloud.points)
+          if (!q.allFinite()) return p.string() + ": keyframe " + std::to_string(cloud.id);
+      if (reader.damaged()) return p.string() + ": damaged record";
       continue;
     }
     std::ifstream in(p);

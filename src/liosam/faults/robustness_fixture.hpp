@@ -44,8 +44,8 @@ const Recording& rotation();
 /// Rewrites `recording` with `fault` (liosam inject-fault syntax) and runs it.
 CaseResult runFault(const std::string& name, const std::string& fault, const Recording& recording = campus());
 
-/// Empty when every text output of `dir` is free of nan/inf and every PCD point is finite;
-/// otherwise names the first offending file and line.
+/// Empty when every text output of `dir` is free of nan/inf and every point of its PCD maps
+/// and keyframe clouds is finite; otherwise names the first offending file and line.
 std::string nonFiniteOutput(const std::string& dir);
 
 }  // namespace liosam::faults::test

@@ -408,4 +408,10 @@ void LidarInertialOdometry::correctKeyframes(const std::vector<Pose>& T_world_im
   previous_lidar_pose_.reset();
 }
 
+frontend::PointCloud LidarInertialOdometry::takeKeyframeCloud(int id) {
+  frontend::PointCloud cloud;
+  cloud.swap(keyframes_.at(static_cast<std::size_t>(id)).cloud);
+  return cloud;
+}
+
 }  // namespace liosam::odometry

@@ -32,7 +32,9 @@ struct Keyframe {
   double t = 0.0;
   Pose T_world_imu = Pose::Identity();
   Pose T_world_lidar = Pose::Identity();
-  frontend::PointCloud edges, planes, cloud;
+  frontend::PointCloud edges, planes;
+  /// The full de-skewed cloud at the map leaf (empty once handed over: takeKeyframeCloud).
+  frontend::PointCloud cloud;
   /// Registration information of the scan (tangent [dp world, dtheta lidar]).
   Matrix6d information = Matrix6d::Zero();
 };
@@ -96,6 +98,10 @@ class LidarInertialOdometry {
   /// Replaces the keyframe poses (e.g. after a loop closure), rebuilds the local map and
   /// moves the estimator's state by the correction of the newest keyframe.
   void correctKeyframes(const std::vector<Pose>& T_world_imu);
+  /// Hands over keyframe `id`'s full cloud (the estimator never reads it after the
+  /// keyframe's scan) and frees its memory; the keyframe keeps an empty cloud. An offline
+  /// run keeps these clouds on disk instead (output/keyframe_cloud_file.hpp).
+  frontend::PointCloud takeKeyframeCloud(int id);
 
  private:
   std::optional<ScanResult> processScan(const frontend::PreparedScan& scan);

@@ -44,6 +44,10 @@ class LioSamSystem {
   const Config& config() const { return config_; }
   /// Keyframes with their clouds; poses as last corrected in the odometry.
   const std::vector<odometry::Keyframe>& keyframes() const { return odometry_.keyframes(); }
+  /// Hands over keyframe `id`'s full cloud, freeing it here (odometry::takeKeyframeCloud);
+  /// only once process() has returned the keyframe's scan (the graph and the extrinsic
+  /// check read the cloud there).
+  frontend::PointCloud takeKeyframeCloud(int id) { return odometry_.takeKeyframeCloud(id); }
   /// The graph's current estimate of every keyframe's T_world_imu (the best poses).
   const std::vector<Pose>& keyframePoses() const { return graph_.poses(); }
   /// Every processed scan at its header stamp, moved with its keyframe's correction.

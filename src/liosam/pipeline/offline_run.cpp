@@ -82,6 +82,12 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     for (const auto& r : results) {
       outputs.writeScan(r);
       stats.add(r);
+      // The full cloud goes to disk: only the map at the end reads it again.
+      if (r.keyframe_id) {
+        const int id = *r.keyframe_id;
+        outputs.writeKeyframeCloud(id, lio.keyframes()[static_cast<std::size_t>(id)].t,
+                                   lio.takeKeyframeCloud(id));
+      }
     }
   };
   bool interrupted = false;

@@ -14,6 +14,7 @@
 #include "liosam/eval/loop_check.hpp"
 #include "liosam/io/bag_reader.hpp"
 #include "liosam/output/g2o_file.hpp"
+#include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
 #include "liosam/pipeline/lio_sam_system.hpp"
 #include "liosam/pipeline/recording_run.hpp"
@@ -112,8 +113,25 @@ TEST_F(OfflineRunTest, ShortCampusIsAccurateAndTheSameEveryTime) {
   // Outputs the issue asks for exist and are readable.
   for (const char* f : {"trajectory_kitti.txt", "trajectory_lidar.tum", "keyframes.tum",
                         "map_edges.pcd", "map_planes.pcd", "map_cloud.pcd", "graph.g2o",
-                        "summary.json"})
+                        "summary.json", "keyframe_clouds.bin"})
     EXPECT_TRUE(std::filesystem::exists(dir_ + "/run1/" + f)) << f;
+  EXPECT_EQ(test::readFile(dir_ + "/run1/map_cloud.pcd"), test::readFile(dir_ + "/run2/map_cloud.pcd"));
+
+  // Every keyframe's full cloud went to disk as it was made, in order, at its time.
+  const Trajectory keyframes = readTrajectory(dir_ + "/run1/keyframes.tum");
+  ASSERT_EQ(keyframes.size(), first["odometry"]["keyframes"].get<std::size_t>());
+  KeyframeCloudReader clouds(dir_ + "/run1/keyframe_clouds.bin");
+  KeyframeCloud record;
+  std::size_t records = 0;
+  while (clouds.next(&record)) {
+    ASSERT_LT(records, keyframes.size());
+    EXPECT_EQ(record.id, static_cast<int>(records));
+    EXPECT_NEAR(record.t, keyframes[records].t, 1e-6);
+    EXPECT_GT(record.points.size(), 1000u);
+    ++records;
+  }
+  EXPECT_FALSE(clouds.damaged());
+  EXPECT_EQ(records, keyframes.size());
 }
 
 TEST_F(OfflineRunTest, ADurationCutProcessesOnlyTheScansItsImuCovers) {

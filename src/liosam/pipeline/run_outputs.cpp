@@ -5,10 +5,12 @@
 #include <utility>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 #include <tbb/parallel_invoke.h>
 
 #include "liosam/output/g2o_file.hpp"
 #include "liosam/output/json_file.hpp"
+#include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/pcd_file.hpp"
 #include "liosam/registration/point_cloud.hpp"
 #include "liosam/registration/voxel_hash_table.hpp"
@@ -83,11 +85,28 @@ std::vector<MapPoint> worldMap(const std::vector<odometry::Keyframe>& keyframes,
   return map.takePoints();
 }
 
+/// The full-cloud map from the clouds the run wrote to `path` (records of keyframes without
+/// a pose are left out; a record cut short ends the map there, with a warning).
+std::vector<MapPoint> cloudMap(const std::string& path, const std::vector<Pose>& poses,
+                               double leaf, const Pose& T_imu_lidar) {
+  WorldMap map(leaf);
+  KeyframeCloudReader reader(path);
+  KeyframeCloud record;
+  while (reader.next(&record)) {
+    if (record.id >= 0 && static_cast<std::size_t>(record.id) < poses.size())
+      map.add(record.points, poses[static_cast<std::size_t>(record.id)] * T_imu_lidar);
+  }
+  if (reader.damaged())
+    spdlog::warn("'{}' ends in a damaged record: map_cloud.pcd has the keyframes before it", path);
+  return map.takePoints();
+}
+
 }  // namespace
 
 RunOutputs::RunOutputs(const std::string& dir, const Pose& T_imu_lidar)
     : dir_(prepare(dir)), T_imu_lidar_(T_imu_lidar),
-      online_(dir_ + "/trajectory_online.tum", TrajectoryFormat::Tum) {
+      online_(dir_ + "/trajectory_online.tum", TrajectoryFormat::Tum),
+      clouds_(dir_ + "/keyframe_clouds.bin") {
   tum_.emplace(dir_ + "/trajectory.tum", TrajectoryFormat::Tum);
   kitti_.emplace(dir_ + "/trajectory_kitti.txt", TrajectoryFormat::Kitti);
   lidar_tum_.emplace(dir_ + "/trajectory_lidar.tum", TrajectoryFormat::Tum);
@@ -100,6 +119,10 @@ void RunOutputs::writeScan(const odometry::ScanResult& result) {
   tum_->write(body);
   kitti_->write(body);
   lidar_tum_->write({result.stamp, result.T_world_imu_at_stamp * T_imu_lidar_});
+}
+
+void RunOutputs::writeKeyframeCloud(int id, double t, const frontend::PointCloud& cloud) {
+  clouds_.append(id, t, cloud);
 }
 
 void RunOutputs::writeCorrectedTrajectory(const Trajectory& corrected) {
@@ -125,13 +148,14 @@ void RunOutputs::writeMaps(const std::vector<odometry::Keyframe>& keyframes,
   const auto write = [&](const char* name, frontend::PointCloud K::*cloud) {
     writePcd(dir_ + name, worldMap(keyframes, poses, cloud, map_leaf, T_imu_lidar_));
   };
-  // Three independent maps: the full cloud (most points) on one core, edges and planes on
-  // the other.
-  tbb::parallel_invoke([&] { write("/map_cloud.pcd", &K::cloud); },
-                       [&] {
-                         write("/map_edges.pcd", &K::edges);
-                         write("/map_planes.pcd", &K::planes);
-                       });
+  // Three independent maps: the full cloud (most points, read back from the keyframe cloud
+  // file) on one core, edges and planes on the other.
+  tbb::parallel_invoke(
+      [&] { writePcd(dir_ + "/map_cloud.pcd", cloudMap(clouds_.path(), poses, map_leaf, T_imu_lidar_)); },
+      [&] {
+        write("/map_edges.pcd", &K::edges);
+        write("/map_planes.pcd", &K::planes);
+      });
 }
 
 void RunOutputs::writeSummary(const nlohmann::json& summary) {

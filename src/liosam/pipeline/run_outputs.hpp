@@ -8,6 +8,9 @@
 //   trajectory_kitti.txt    trajectory.tum in KITTI format (+ trajectory_kitti.txt.times)
 //   trajectory_lidar.tum    lidar-frame poses (T_world_imu * T_imu_lidar) of trajectory.tum
 //   keyframes.tum           keyframe poses (graph estimate)
+//   keyframe_clouds.bin     each keyframe's full cloud in its lidar frame, appended as the
+//                           keyframe is made (output/keyframe_cloud_file.hpp): the run does
+//                           not keep these clouds in memory
 //   map_edges.pcd, map_planes.pcd, map_cloud.pcd   keyframe clouds at the graph's poses in
 //                           the world frame, voxel-downsampled (at the end and on Ctrl-C)
 //   graph.g2o               keyframe pose graph: odometry, loop and GPS factors
@@ -21,6 +24,7 @@
 
 #include "liosam/odometry/lidar_inertial_odometry.hpp"
 #include "liosam/output/g2o_file.hpp"
+#include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
 
 namespace liosam::pipeline {
@@ -31,9 +35,13 @@ class RunOutputs {
   RunOutputs(const std::string& dir, const Pose& T_imu_lidar);
 
   void writeScan(const odometry::ScanResult& result);
+  /// Appends keyframe `id`'s full cloud (lidar frame) to keyframe_clouds.bin, which
+  /// writeMaps reads map_cloud.pcd from.
+  void writeKeyframeCloud(int id, double t, const frontend::PointCloud& cloud);
   /// Replaces the streamed trajectory files by `corrected` (atomically, file by file).
   void writeCorrectedTrajectory(const Trajectory& corrected);
-  /// Keyframe poses, maps and graph; `poses` are the keyframes' T_world_imu by id.
+  /// Keyframe poses, maps and graph; `poses` are the keyframes' T_world_imu by id. The
+  /// full-cloud map is made from keyframe_clouds.bin, the edge and plane maps from `keyframes`.
   void writeMaps(const std::vector<odometry::Keyframe>& keyframes, const std::vector<Pose>& poses,
                  const PoseGraphExport& graph, double map_leaf);
   void writeSummary(const nlohmann::json& summary);
@@ -44,6 +52,7 @@ class RunOutputs {
   Pose T_imu_lidar_;
   TrajectoryWriter online_;
   std::optional<TrajectoryWriter> tum_, kitti_, lidar_tum_;
+  KeyframeCloudWriter clouds_;
 };
 
 }  // namespace liosam::pipeline
