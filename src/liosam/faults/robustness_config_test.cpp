@@ -45,7 +45,9 @@ TEST(ConfigFaults, WrongImuRateIsMeasuredAndReplaced) {
     config.imu.rate = rate;  // the data come at 200 Hz
     const CaseResult r = runConfig("imu_rate", config);
     EXPECT_EQ(nonFiniteOutput(r.out_dir), "");
-    EXPECT_EQ(r.summary["imu"]["gaps"], 0);  // not one per sample (1000 Hz) or none at all (50 Hz)
+    EXPECT_TRUE(r.summary["imu"]["rate_mismatch"].get<bool>());
+    EXPECT_NEAR(r.summary["imu"]["measured_rate_hz"].get<double>(), 200.0, 1.0);
+    EXPECT_EQ(r.summary["imu"]["gaps"], 0);  // not one per sample (1000 Hz)
     // The rate only judges gaps: measured ATE 0.036 m, end-to-end 0.18 m, as fault-free.
     EXPECT_LT(r.error.ate_translation.rmse, 0.08);
     EXPECT_LT(r.error.end_to_end, 0.4);

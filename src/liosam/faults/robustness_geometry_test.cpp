@@ -38,19 +38,15 @@ sim::ScenarioOptions campus(double duration) {
 // Standing still among the campus buildings: nothing may drift, no bias may run away. The
 // accelerometer bias across gravity is indistinguishable from tilt while still, so only its
 // component along gravity is held to the truth; across it the estimate may stay near zero
-// (true 0.064 m/s^2), but its size must stay bounded. 30 s here: a 60 s standstill costs
-// ~25 s of CPU to simulate and run; measured once over 60 s (sampled every 5 s after the
-// first 10): position error 0.016-0.033 m, not growing (0.041 m at most over the minute),
-// speed <= 0.010 m/s, gyro bias error <= 0.0006 rad/s, accelerometer bias error along
-// gravity <= 0.0013 m/s^2, |accelerometer bias| 0.060 (true 0.088), one keyframe. Measured
-// over these 30 s (every scan after the first 10 s): position error 0.041 m, rotation error
-// 0.108 deg, speed <= 0.0175 m/s, gyro bias error <= 0.00047 rad/s, accelerometer bias
-// error along gravity <= 0.0017 m/s^2. Cost: ~11 s.
+// (true 0.064 m/s^2), but its size must stay bounded. Measured over the minute (every scan
+// after the first 10 s): position error 0.039 m, rotation error 0.104 deg, speed <= 0.029
+// m/s, gyro bias error <= 0.00073 rad/s, accelerometer bias error along gravity <= 0.0017
+// m/s^2, one keyframe. Cost: ~17 s on two cores.
 TEST(GeometryFaults, StandingStillNeitherDriftsNorBlowsUpTheBiases) {
-  sim::ScenarioOptions options = campus(30.0);
-  options.standstill = 31.0;  // the spline starts moving ~0.15 s before the motion does
+  sim::ScenarioOptions options = campus(60.0);
+  options.standstill = 61.0;  // the spline starts moving ~0.15 s before the motion does
   const SimRun run = odometry::test::runScenario(options);
-  ASSERT_GT(run.scans.size(), 280u);
+  ASSERT_GT(run.scans.size(), 580u);
   EXPECT_LT(run.scans.back().true_velocity.norm(), 1e-9);  // the platform really stood still
   EXPECT_EQ(run.counters.reinitializations, 0u);
   EXPECT_EQ(run.counters.imu_only, 0u);
@@ -109,15 +105,17 @@ TEST(GeometryFaults, StartingWhileMovingInitializesAndTracks) {
 // featureless walls, then out again (61 m in 48 s). Inside, no scan measures the translation
 // along the corridor; the scans say so and the IMU carries that direction. The run must not
 // restart, drop to the IMU alone or diverge. Measured: 477 of 478 scans degenerate, 179 with
-// a translation direction left to the IMU, max position error 0.465 m (0.05 m before the
-// corridor, growing along its axis inside it to 0.37 m, then no longer growing), rotation
-// error 0.375 deg. Cost: ~17 s.
+// a translation direction left to the IMU, max position error 0.465 m: along the corridor's
+// axis 0.04 m when it enters, 0.37 m when it leaves, no longer growing after; across it and
+// in height 0.28 and 0.16 m at the end, growing slowly all along. Rotation error 0.375 deg.
+// Cost: ~17 s.
 TEST(GeometryFaults, DegenerateCorridorIsCountedAndCarriedByTheImu) {
   sim::ScenarioOptions options;
   options.name = "corridor";
   options.scale = 0.25;
   const SimRun run = odometry::test::runScenario(options);
   ASSERT_GT(run.scans.size(), 470u);
+  EXPECT_GT(run.counters.degenerate, run.scans.size() * 9 / 10);
   EXPECT_GT(run.counters.unconstrained_translation, 90u);
   EXPECT_EQ(run.counters.reinitializations, 0u);
   EXPECT_EQ(run.counters.imu_only, 0u);

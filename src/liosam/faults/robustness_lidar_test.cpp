@@ -49,7 +49,9 @@ TEST(LidarFaults, AllNanScanIsDroppedPointByPointAndFallsBackToTheImu) {
 TEST(LidarFaults, HalfASecondOfNinetyPercentOcclusion) {
   const CaseResult r = runFault("occlusion", "occlude:at=10,length=0.5,keep=0.1");
   expectFinishedAndFinite(r);
-  EXPECT_LE(r.summary["odometry"]["imu_only"].get<int>(), 5);  // measured 5 of the 5 scans
+  // The 5 occluded scans have too few features to register (LIO-SAM's gate): each one, and
+  // no other, is carried by the IMU.
+  EXPECT_EQ(r.summary["odometry"]["imu_only"].get<int>(), 5);
   EXPECT_LT(r.error.ate_translation.rmse, 0.08);                // measured 0.037 m
   EXPECT_LT(r.error.end_to_end, 0.4);
 }
