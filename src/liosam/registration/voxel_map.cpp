@@ -69,13 +69,15 @@ void VoxelMap::add(int id, const PointCloud& points_world) {
   if (contains(id)) throw std::invalid_argument("VoxelMap::add: keyframe already in the map");
   const double inverse_leaf = 1.0 / leaf_;
   // This keyframe's points grouped by leaf, leaves in order of first appearance.
-  std::unordered_map<VoxelKey, std::size_t, VoxelKeyHash> slot_of;
+  VoxelHashTable slot_of;
+  slot_of.reserve(points_world.size());
   std::vector<KeyframeLeaf> leaves;
   for (const Eigen::Vector3f& p : points_world) {
     const VoxelKey key = voxelKeyOf(p.x(), p.y(), p.z(), inverse_leaf);
-    const auto [it, inserted] = slot_of.try_emplace(key, leaves.size());
-    if (inserted) leaves.push_back({key, {}});
-    LeafSum& sum = leaves[it->second].sum;
+    const auto next = static_cast<std::int32_t>(leaves.size());
+    const auto slot = static_cast<std::size_t>(slot_of.emplace(key, next));
+    if (slot == leaves.size()) leaves.push_back({key, {}});
+    LeafSum& sum = leaves[slot].sum;
     sum.x += toFixedPoint(p.x());
     sum.y += toFixedPoint(p.y());
     sum.z += toFixedPoint(p.z());
