@@ -13,7 +13,7 @@ if(LIOSAM_BUILD_TESTS)
   set(LIOSAM_ROBUSTNESS_DIR ${CMAKE_CURRENT_BINARY_DIR}/robustness_data)
   add_executable(robustness_test
     robustness_fixture.cpp robustness_imu_test.cpp robustness_lidar_test.cpp
-    robustness_config_test.cpp)
+    robustness_config_test.cpp robustness_gps_test.cpp)
   target_link_libraries(robustness_test PRIVATE liosam_faults liosam_pipeline liosam_sim
     liosam_eval GTest::gtest GTest::gtest_main)
   target_compile_definitions(robustness_test PRIVATE

@@ -114,6 +114,11 @@ CaseResult runCase(const std::string& name, const std::string& bag, const Config
   return result;
 }
 
+const Recording& drive() {
+  static const Recording r = scenarioStart("drive", 30);
+  return r;
+}
+
 const Recording& rotation() {
   static const Recording r = scenarioStart("rotation", 17);
   return r;

@@ -38,6 +38,10 @@ std::string caseDir(const std::string& name);
 /// Runs `bag` with `config` into a fresh output directory, caseDir(name).
 CaseResult runCase(const std::string& name, const std::string& bag, const Config& config,
                    const Recording& recording);
+/// The drive recording the GPS cases rewrite: its first 30 s (about 400 m at up to 15 m/s,
+/// GPS sigma 1 m), long enough for the graph to align GPS to the map and add GPS factors.
+const Recording& drive();
+
 /// The rotation recording: 17 s of a handheld turned at up to ~200 deg/s (14.5 s of it).
 const Recording& rotation();
 

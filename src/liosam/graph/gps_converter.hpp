@@ -54,6 +54,12 @@ struct GpsConverterParams {
 
 GpsConverterParams gpsConverterParamsFrom(const Config& config);
 
+/// Variance (m^2, each axis) for a fix whose message has no usable covariance (ROS
+/// COVARIANCE_TYPE_UNKNOWN, zeros, non-finite values): gpsCovThreshold, the least certain fix
+/// the gate accepts, as for an all-zero covariance above. Receivers that report no covariance
+/// are thus used, at the lowest weight (LIO-SAM uses their fixes too, at 1 m^2).
+inline double unknownFixVariance(const Config& config) { return config.gps.cov_threshold; }
+
 enum class GpsRejection {
   NoFix, NonFinite, Covariance, OtherKind,   // on arrival
   NoNearbyFix, Jump,                          // interpolation to a keyframe

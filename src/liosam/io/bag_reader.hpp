@@ -43,6 +43,7 @@ struct ReaderOptions {
   std::size_t reorder_max_bytes = 512u << 20;  // bound on the messages held for reordering
   bool skip_bad_messages = true;               // false: an unusable message throws BagError
   double unknown_gps_variance = 4.0;           // m^2, for fixes without a usable covariance
+                                               // (runBag: graph::unknownFixVariance)
   double max_rewind = 0.2;                     // s behind the topic's newest stamp
   double max_ahead = 0.5;                      // s of stamp-minus-record-time increase
 };

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "liosam/graph/gps_converter.hpp"
 #include "liosam/io/bag_reader.hpp"
 #include "liosam/io/prefetching_reader.hpp"
 #include "liosam/output/progress_bar.hpp"
@@ -66,7 +67,9 @@ std::string progressText(const RunStatistics& stats, const LioSamSystem& lio) {
 
 nlohmann::json runBag(const Config& config, const RunOptions& options,
                       const std::atomic<bool>* interrupt) {
-  io::BagReader bag(options.bag);
+  io::ReaderOptions reader_options;
+  reader_options.unknown_gps_variance = graph::unknownFixVariance(config);
+  io::BagReader bag(options.bag, reader_options);
   bag.selectTopics(inputTopics(config, bag));
   RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
   LioSamSystem lio(config);

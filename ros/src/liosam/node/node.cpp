@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 #include <std_msgs/Float64.h>
 
-#include "liosam/io/bag_reader.hpp"
+#include "liosam/graph/gps_converter.hpp"
 #include "liosam/io/pointcloud2_decoder.hpp"
 #include "liosam/io/ros_conversions.hpp"
 #include "liosam/node/loop_markers.hpp"
@@ -15,8 +15,6 @@ namespace liosam::node {
 namespace {
 
 constexpr double kImuHistory = 5.0;  // s of IMU kept for IMU-odometry resets
-// Variance for fixes without a usable covariance: the offline reader's, for the same result.
-const double kUnknownGpsVariance = io::ReaderOptions{}.unknown_gps_variance;
 
 void publishSeconds(const ros::Publisher& pub, double seconds) {
   std_msgs::Float64 msg;
@@ -118,7 +116,7 @@ void LioSamNode::onGps(const ros::MessageEvent<const AnyMessage>& event) {
   const std::string datatype = type != header.end() ? type->second : "(no type)";
   std::optional<GpsFix> fix;
   try {
-    fix = decodeGps(*event.getMessage(), datatype, kUnknownGpsVariance);
+    fix = decodeGps(*event.getMessage(), datatype, graph::unknownFixVariance(setup_.config));
   } catch (const std::exception& e) {  // another type, or bytes that do not hold it
     ++gps_unusable_;
     ROS_WARN_THROTTLE(5.0, "liosam_node: GPS message on '%s' from %s skipped: %s", gps_sub_.getTopic().c_str(),
