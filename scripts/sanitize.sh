@@ -14,16 +14,18 @@
 # Release GCC -O3 18-22 s). -O1 with line tables (readable stack traces, assertions on);
 # UBSan built with -fno-sanitize-recover so its first finding aborts the test, ASan halts on
 # its first error, LeakSanitizer reports leaks at exit.
-# Not run here (they run in the Release ctest): the `robustness` label (17 end-to-end runs of
+# Not run here (they run in the Release ctest): the `robustness` label (end-to-end runs of
 # a simulated campus), ros_node (a ROS master and rosbag play in real time), and the
 # end-to-end runs of simulated recordings (test suites named *Sim, OfflineRunTest,
-# DeterminismUnderLoad): the same code as the unit tests, at 5-20x their Release time here.
+# DeterminismUnderLoad, and LoopClosure, whose keyframes come from simulated scans through
+# the front end and the scan matcher: 116 of graph_test's 133 s under ASan): the same code
+# as the unit tests, at 5-20x their Release time here.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${LIOSAM_ASAN_BUILD_DIR:-build-asan}
 targets=("$@")
-ctest_exclude='^ros_node$|^[A-Za-z]*Sim\.|^OfflineRunTest\.|^DeterminismUnderLoad\.'
-gtest_exclude='*Sim.*:OfflineRunTest.*:DeterminismUnderLoad.*'  # the same suites
+ctest_exclude='^ros_node$|^[A-Za-z]*Sim\.|^OfflineRunTest\.|^DeterminismUnderLoad\.|^LoopClosure\.'
+gtest_exclude='*Sim.*:OfflineRunTest.*:DeterminismUnderLoad.*:LoopClosure.*'  # the same suites
 
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

@@ -14,7 +14,7 @@ step bash scripts/build.sh
 step ctest --test-dir build --output-on-failure -j2 --timeout 900
 # Sanitized (Clang, build-asan/): core, io, output, imu, frontend, registration, odometry and
 # graph, and the pipeline's parts, only their libraries and tests (the whole sanitized build is
-# 2000 CPU-s). Slowest first: graph_test, imu_test and registration_test take 133, 50 and 40
+# 2000 CPU-s). Slowest first: graph_test, imu_test and registration_test take about 50, 50 and 40
 # CPU-s to run.
 step bash scripts/sanitize.sh graph_test imu_test registration_test io_test io_fuzz_replay_test \
   frontend_test odometry_test output_test core_test pipeline_parts_test
