@@ -1,8 +1,7 @@
 // Hard geometry and motion for the lidar-inertial odometry, on scenarios simulated in memory
 // (odometry/sim_run.hpp: the truth, biases included, at every scan): standing still for a
 // minute, an open field with nothing but the ground, a featureless corridor, and a start
-// while moving. Bounds are
-// the measured values (in each test's comment) with about 2x margin.
+// while moving. Bounds are the measured values (in each test's comment) with about 2x margin.
 #include <algorithm>
 #include <cmath>
 

@@ -52,7 +52,7 @@ TEST(LidarFaults, HalfASecondOfNinetyPercentOcclusion) {
   // The 5 occluded scans have too few features to register (LIO-SAM's gate): each one, and
   // no other, is carried by the IMU.
   EXPECT_EQ(r.summary["odometry"]["imu_only"].get<int>(), 5);
-  EXPECT_LT(r.error.ate_translation.rmse, 0.08);                // measured 0.037 m
+  EXPECT_LT(r.error.ate_translation.rmse, 0.08);  // measured 0.037 m
   EXPECT_LT(r.error.end_to_end, 0.4);
 }
 
