@@ -125,9 +125,12 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   // (--duration) they would be predicted from IMU samples held past the cut instead.
   if (!interrupted && !cut && !lio.extrinsicError()) consume(lio.process(/*flush=*/true));
   progress.finish(progressText(stats, lio));
+  const auto maps_start = std::chrono::steady_clock::now();
   outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
   outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph(),
                     config.output.map_leaf);
+  const double maps_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - maps_start).count();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   nlohmann::json summary = stats.toJson();
@@ -136,6 +139,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   summary["interrupted"] = interrupted;
   summary["stream_seconds"] = stream_time;
   summary["wall_seconds"] = wall;
+  summary["map_writing_seconds"] = maps_wall;  // part of wall_seconds: trajectory, maps, graph
   summary["real_time_factor"] = wall > 0.0 ? stream_time / wall : 0.0;
   summary["peak_rss_mib"] = peakRssMiB();
   summary["cpu_seconds"] = cpuSeconds();

@@ -1,6 +1,5 @@
 #include "liosam/pipeline/run_outputs.hpp"
 
-#include <cstdint>
 #include <filesystem>
 #include <utility>
 
@@ -12,8 +11,7 @@
 #include "liosam/output/json_file.hpp"
 #include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/pcd_file.hpp"
-#include "liosam/registration/point_cloud.hpp"
-#include "liosam/registration/voxel_hash_table.hpp"
+#include "liosam/pipeline/world_map.hpp"
 
 namespace liosam::pipeline {
 namespace {
@@ -25,55 +23,6 @@ std::string prepare(const std::string& dir) {
     throw std::runtime_error(fmt::format("cannot create output folder '{}': {}", dir, ec.message()));
   return dir;
 }
-
-/// One map from keyframe clouds, transformed and added keyframe by keyframe, so that only the
-/// voxels and one transformed keyframe are held, never all the keyframes' points at once: the
-/// points of registration::voxelDownsample(concatenation of the transformed clouds, leaf), bit
-/// for bit (voxels in order of first appearance, each the mean of its points summed in double
-/// in input order); `leaf` <= 0 keeps every point. (The transform is transformCloud's: the same
-/// expression written out in the loop below gave 1-ulp differences on some drive points.)
-class WorldMap {
- public:
-  explicit WorldMap(double leaf) : leaf_(leaf), inverse_leaf_(1.0 / leaf) {}
-
-  void add(const registration::PointCloud& cloud_lidar, const Pose& T_world_lidar) {
-    for (const Eigen::Vector3f& p : registration::transformCloud(cloud_lidar, T_world_lidar)) {
-      if (leaf_ <= 0.0) {
-        kept_.push_back({p.x(), p.y(), p.z(), 0.f});
-        continue;
-      }
-      const Eigen::Vector3d q = p.cast<double>();
-      const auto next = static_cast<std::int32_t>(sums_.size());
-      const auto voxel = static_cast<std::size_t>(
-          index_of_.emplace(registration::voxelKeyOf(q.x(), q.y(), q.z(), inverse_leaf_), next));
-      if (voxel == sums_.size()) {
-        sums_.push_back(Eigen::Vector3d::Zero());
-        counts_.push_back(0);
-      }
-      sums_[voxel] += q;
-      ++counts_[voxel];
-    }
-  }
-
-  /// The map's points; the map is left empty.
-  std::vector<MapPoint> takePoints() {
-    if (leaf_ <= 0.0) return std::move(kept_);
-    std::vector<MapPoint> points;
-    points.reserve(sums_.size());
-    for (std::size_t v = 0; v < sums_.size(); ++v) {
-      const Eigen::Vector3f p = (sums_[v] / static_cast<double>(counts_[v])).cast<float>();
-      points.push_back({p.x(), p.y(), p.z(), 0.f});
-    }
-    return points;
-  }
-
- private:
-  double leaf_, inverse_leaf_;
-  registration::VoxelHashTable index_of_;
-  std::vector<Eigen::Vector3d> sums_;
-  std::vector<std::uint32_t> counts_;
-  std::vector<MapPoint> kept_;
-};
 
 std::vector<MapPoint> worldMap(const std::vector<odometry::Keyframe>& keyframes,
                                const std::vector<Pose>& poses,

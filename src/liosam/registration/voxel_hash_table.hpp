@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "liosam/core/huge_page_allocator.hpp"
 #include "liosam/registration/voxel_key.hpp"
 
 namespace liosam::registration {
@@ -22,6 +23,11 @@ class VoxelHashTable {
       if (s.value == kAbsent) return kAbsent;
       if (s.key == key) return s.value;
     }
+  }
+
+  /// Hints that `key` will be looked up soon: starts loading its first slot into the cache.
+  void prefetch(const VoxelKey& key) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[home(key)]);
   }
 
   /// Sets the value of `key` (inserting it if absent); `value` must be >= 0.
@@ -90,7 +96,7 @@ class VoxelHashTable {
   }
 
   void grow() {
-    std::vector<Slot> old = std::move(slots_);
+    std::vector<Slot, HugePageAllocator<Slot>> old = std::move(slots_);
     slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
     mask_ = slots_.size() - 1;
     shift_ = 64;
@@ -101,7 +107,7 @@ class VoxelHashTable {
     }
   }
 
-  std::vector<Slot> slots_;
+  std::vector<Slot, HugePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
   int shift_ = 64;
   std::size_t size_ = 0;
