@@ -39,19 +39,26 @@ std::vector<Voxel> occupiedVoxels(const PointCloud& points, double leaf) {
   while (capacity < points.size() + points.size() / 2) capacity *= 2;
   std::vector<std::uint32_t> table(capacity, kFree);
   std::vector<Voxel> voxels;
+  voxels.reserve(points.size());
   const double inv_leaf = 1.0 / leaf;
+  // Points come ring by ring, so a point is often in its predecessor's voxel: that one is
+  // checked before the table.
+  std::uint32_t last = kFree;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::uint64_t key = voxelKey(points[i], inv_leaf);
     if (key == kEmpty) continue;
-    std::size_t slot = ((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
-    while (table[slot] != kFree && voxels[table[slot]].key != key) {
-      slot = (slot + 1) & (capacity - 1);
+    if (last == kFree || voxels[last].key != key) {
+      std::size_t slot = ((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
+      while (table[slot] != kFree && voxels[table[slot]].key != key) {
+        slot = (slot + 1) & (capacity - 1);
+      }
+      if (table[slot] == kFree) {
+        table[slot] = static_cast<std::uint32_t>(voxels.size());
+        voxels.push_back({key, i, Eigen::Vector3d::Zero(), 0});
+      }
+      last = table[slot];
     }
-    if (table[slot] == kFree) {
-      table[slot] = static_cast<std::uint32_t>(voxels.size());
-      voxels.push_back({key, i, Eigen::Vector3d::Zero(), 0});
-    }
-    Voxel& v = voxels[table[slot]];
+    Voxel& v = voxels[last];
     v.sum += points[i].cast<double>();
     ++v.count;
   }

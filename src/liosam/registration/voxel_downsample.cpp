@@ -17,11 +17,19 @@ std::vector<std::uint32_t> voxelIndices(const Points& points, double leaf, Posit
   index_of.reserve(points.size());
   std::vector<std::uint32_t> indices;
   indices.reserve(points.size());
+  // A scan's points come ring by ring, so a point is often in its predecessor's voxel: that
+  // one is checked before the table.
+  VoxelKey last_key = VoxelKey::Zero();
+  std::uint32_t last_index = 0;
   for (const auto& point : points) {
     const Eigen::Vector3d p = position(point);
     const VoxelKey key = voxelKeyOf(p.x(), p.y(), p.z(), inverse_leaf);
-    const auto next = static_cast<std::int32_t>(index_of.size());
-    indices.push_back(static_cast<std::uint32_t>(index_of.emplace(key, next)));
+    if (indices.empty() || key != last_key) {
+      const auto next = static_cast<std::int32_t>(index_of.size());
+      last_index = static_cast<std::uint32_t>(index_of.emplace(key, next));
+      last_key = key;
+    }
+    indices.push_back(last_index);
   }
   *voxel_count = index_of.size();
   return indices;

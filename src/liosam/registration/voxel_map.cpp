@@ -58,11 +58,23 @@ Eigen::Vector3f VoxelMap::centroid(const LeafSum& sum) {
                          static_cast<float>(static_cast<double>(sum.z) * scale));
 }
 
-int VoxelMap::leafIndex(const Cell& cell, const VoxelKey& leaf_key) {
-  for (std::size_t i = 0; i < cell.leaf_keys.size(); ++i) {
-    if (cell.leaf_keys[i] == leaf_key) return static_cast<int>(i);
-  }
-  return -1;
+std::uint32_t VoxelMap::leafCode(const VoxelKey& cell_key, const VoxelKey& leaf_key) const {
+  const VoxelKey in_cell = leaf_key - cell_key * leaves_per_cell_;
+  const auto n = static_cast<std::uint32_t>(leaves_per_cell_);
+  return (static_cast<std::uint32_t>(in_cell.x()) * n + static_cast<std::uint32_t>(in_cell.y())) * n +
+         static_cast<std::uint32_t>(in_cell.z());
+}
+
+VoxelKey VoxelMap::leafKey(const VoxelKey& cell_key, std::uint32_t code) const {
+  const auto n = static_cast<std::uint32_t>(leaves_per_cell_);
+  const VoxelKey in_cell(static_cast<int>(code / (n * n)), static_cast<int>(code / n % n),
+                         static_cast<int>(code % n));
+  return cell_key * leaves_per_cell_ + in_cell;
+}
+
+int VoxelMap::leafIndex(const Cell& cell, std::uint32_t code) {
+  const auto it = std::find(cell.leaf_codes.begin(), cell.leaf_codes.end(), code);
+  return it == cell.leaf_codes.end() ? -1 : static_cast<int>(it - cell.leaf_codes.begin());
 }
 
 void VoxelMap::add(int id, const PointCloud& points_world) {
@@ -84,11 +96,13 @@ void VoxelMap::add(int id, const PointCloud& points_world) {
     ++sum.count;
   }
   for (const KeyframeLeaf& leaf : leaves) {
-    Cell& cell = cellAt(cellOf(leaf.key));
-    int i = leafIndex(cell, leaf.key);
+    const VoxelKey cell_key = cellOf(leaf.key);
+    Cell& cell = cellAt(cell_key);
+    const std::uint32_t code = leafCode(cell_key, leaf.key);
+    int i = leafIndex(cell, code);
     if (i < 0) {
-      i = static_cast<int>(cell.leaf_keys.size());
-      cell.leaf_keys.push_back(leaf.key);
+      i = static_cast<int>(cell.leaf_codes.size());
+      cell.leaf_codes.push_back(code);
       cell.leaf_sums.emplace_back();
       cell.points.emplace_back();
       ++point_count_;
@@ -107,9 +121,10 @@ bool VoxelMap::remove(int id) {
   const auto frame_it = keyframe_leaves_.find(id);
   if (frame_it == keyframe_leaves_.end()) return false;
   for (const KeyframeLeaf& leaf : frame_it->second) {
-    const std::int32_t cell_index = cell_index_.find(cellOf(leaf.key));
+    const VoxelKey cell_key = cellOf(leaf.key);
+    const std::int32_t cell_index = cell_index_.find(cell_key);
     Cell& cell = cells_[cell_index];
-    const int i = leafIndex(cell, leaf.key);
+    const int i = leafIndex(cell, leafCode(cell_key, leaf.key));
     LeafSum& sum = cell.leaf_sums[i];
     sum.x -= leaf.sum.x;
     sum.y -= leaf.sum.y;
@@ -119,10 +134,10 @@ bool VoxelMap::remove(int id) {
       cell.points[i] = centroid(sum);
       continue;
     }
-    cell.leaf_keys[i] = cell.leaf_keys.back();
+    cell.leaf_codes[i] = cell.leaf_codes.back();
     cell.leaf_sums[i] = cell.leaf_sums.back();
     cell.points[i] = cell.points.back();
-    cell.leaf_keys.pop_back();
+    cell.leaf_codes.pop_back();
     cell.leaf_sums.pop_back();
     cell.points.pop_back();
     --point_count_;
@@ -144,7 +159,7 @@ PointCloud VoxelMap::points() const {
   keyed.reserve(point_count_);
   for (const Cell& cell : cells_) {
     for (std::size_t i = 0; i < cell.points.size(); ++i) {
-      keyed.emplace_back(cell.leaf_keys[i], cell.points[i]);
+      keyed.emplace_back(leafKey(cell.key, cell.leaf_codes[i]), cell.points[i]);
     }
   }
   std::sort(keyed.begin(), keyed.end(),

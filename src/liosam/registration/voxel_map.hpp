@@ -96,14 +96,18 @@ class VoxelMap {
   struct Cell {
     VoxelKey key;
     std::vector<Eigen::Vector3f> points;  // points[i] is the centroid of leaf i
-    std::vector<VoxelKey> leaf_keys;
+    std::vector<std::uint32_t> leaf_codes;  // leaf i's place in the cell (leafCode)
     std::vector<LeafSum> leaf_sums;
   };
 
   VoxelKey cellOf(const VoxelKey& leaf_key) const;
   static Eigen::Vector3f centroid(const LeafSum& sum);
+  /// A leaf's place in its cell, (x * n + y) * n + z for n leaves per cell side: one integer
+  /// to compare where a key is three (adding and removing keyframes looks leaves up by it).
+  std::uint32_t leafCode(const VoxelKey& cell_key, const VoxelKey& leaf_key) const;
+  VoxelKey leafKey(const VoxelKey& cell_key, std::uint32_t code) const;
   /// Index of the leaf in the cell, or -1.
-  static int leafIndex(const Cell& cell, const VoxelKey& leaf_key);
+  static int leafIndex(const Cell& cell, std::uint32_t code);
 
   double leaf_;
   double search_radius_;
