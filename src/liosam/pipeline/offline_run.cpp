@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/task_arena.h>
 
 #include "liosam/graph/gps_converter.hpp"
 #include "liosam/io/bag_reader.hpp"
@@ -48,7 +49,11 @@ std::optional<InputMessage> readPrepared(io::BagReader& bag, const Config& confi
   std::visit(
       [&](auto& data) {
         if constexpr (std::is_same_v<std::decay_t<decltype(data)>, LidarScan>) {
-          input.data = frontend::prepareScan(data, config);
+          // In an arena of its own, one thread: the front end's parallel loops then run on
+          // this thread alone and leave the second core's worker to the estimator's
+          // parallel association.
+          static tbb::task_arena alone(1);
+          alone.execute([&] { input.data = frontend::prepareScan(data, config); });
         } else {
           input.data = std::move(data);
         }
