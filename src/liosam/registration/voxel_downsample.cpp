@@ -14,7 +14,9 @@ std::vector<std::uint32_t> voxelIndices(const Points& points, double leaf, Posit
                                         std::size_t* voxel_count) {
   const double inverse_leaf = 1.0 / leaf;
   VoxelHashTable index_of;
-  index_of.reserve(points.size());
+  // Room for half as many voxels as points without growing (a scan at the map leaf: 0.48),
+  // the table growing if there are more: reserving for every point cleared twice the memory.
+  index_of.reserve(points.size() / 2);
   std::vector<std::uint32_t> indices;
   indices.reserve(points.size());
   // A scan's points come ring by ring, so a point is often in its predecessor's voxel: that
