@@ -10,7 +10,7 @@ namespace liosam::pipeline {
 namespace {
 
 /// Clouds of a walk through a cluttered room: points on both sides of zero, across many
-/// voxel and block borders, seen again and again from nearby poses as keyframes see them.
+/// voxel borders, seen again and again from nearby poses as keyframes see them.
 struct Keyframes {
   std::vector<registration::PointCloud> clouds;  // lidar frame
   std::vector<Pose> poses;                       // T_world_lidar

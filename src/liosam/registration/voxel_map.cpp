@@ -18,12 +18,18 @@ std::int64_t toFixedPoint(float coordinate) {
   return std::llround(static_cast<double>(coordinate) * kFixedPointScale);
 }
 
+constexpr double kMaxLeavesPerCellSide = 1024;  // 1024^3 codes fit in 32 bits
+
 }  // namespace
 
 VoxelMap::VoxelMap(double leaf, double search_radius)
     : leaf_(leaf), search_radius_(search_radius) {
   if (!(leaf > 0.0) || !(search_radius > 0.0)) {
     throw std::invalid_argument("VoxelMap: leaf and search radius must be > 0");
+  }
+  // A leaf's code in its cell (leafCode) takes n^3 values for n leaves per cell side.
+  if (search_radius / leaf > kMaxLeavesPerCellSide) {
+    throw std::invalid_argument("VoxelMap: search radius must be at most 1024 leaves");
   }
   leaves_per_cell_ = std::max(1, static_cast<int>(std::ceil(1.0 * search_radius / leaf - 1e-9)));
   cell_size_ = leaves_per_cell_ * leaf;

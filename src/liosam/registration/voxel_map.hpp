@@ -59,7 +59,8 @@ struct Neighbors {
 class VoxelMap {
  public:
   /// `leaf` is the downsampling leaf (m); knn finds every map point within
-  /// `search_radius` (m) of the query. Throws std::invalid_argument unless both are > 0.
+  /// `search_radius` (m) of the query. Throws std::invalid_argument unless both are > 0 and
+  /// the radius is at most 1024 leaves.
   VoxelMap(double leaf, double search_radius);
 
   /// Adds keyframe `id`'s world-frame points. Throws std::invalid_argument if `id` is
