@@ -26,3 +26,8 @@ liosam_test(registration_test
 liosam_benchmark(registration_benchmark
   SOURCES test_scene.cpp registration_benchmark.cpp
   DEPS liosam_registration nanoflann::nanoflann)
+
+# Registration bias against a map at the true poses, on a simulated scenario (see the file).
+liosam_benchmark(registration_bias_benchmark
+  SOURCES registration_bias_benchmark.cpp ../frontend/sim_feature_truth.cpp
+  DEPS liosam_registration liosam_frontend liosam_sim CLI11::CLI11)

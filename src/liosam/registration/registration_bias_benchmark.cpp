@@ -1,0 +1,175 @@
+// How far scan-to-map registration lands from the truth when everything else is exact, on
+// a simulated scenario, and which matched points pull it there.
+//
+//   registration_bias_benchmark [--scenario park] [--duration 60] [--keyframes 25]
+//       [--noise-free] [--edge-leaf M] [--plane-leaf M] [--scan-plane-leaf M]
+//
+// Each scan is de-skewed with the true trajectory and registered, from its true pose, to a
+// local map of earlier keyframes' features placed at their true poses (a keyframe per metre,
+// the newest `--keyframes` kept, as the odometry's sub-keyframes). Unbiased registration
+// would stay at the truth on average. The first table gives the mean offset along the
+// direction of travel, across it and up; a steady offset along the travel is a scale error
+// of the odometry. The second splits the Gauss-Newton step taken at the truth by what each
+// matched point lies on (sim_feature_truth.hpp) and whether it is ahead of the sensor or
+// behind it, with the mean residual toward the sensor (positive: the scan's point is nearer
+// the sensor than the map's line or plane).
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <string>
+#include <tuple>
+
+#include <CLI/CLI.hpp>
+
+#include "liosam/frontend/front_end.hpp"
+#include "liosam/frontend/sim_feature_truth.hpp"
+#include "liosam/registration/local_map.hpp"
+#include "liosam/registration/residuals.hpp"
+#include "liosam/registration/scan_matcher.hpp"
+#include "liosam/sim/lidar_simulator.hpp"
+#include "liosam/sim/recording.hpp"
+#include "liosam/sim/scenario.hpp"
+
+namespace {
+
+using namespace liosam;
+using frontend::test::Site;
+
+/// One row of the attribution: feature kind, site, behind the sensor.
+using Group = std::tuple<bool, Site, bool>;
+
+struct GroupSums {
+  long matches = 0;
+  double step_along = 0.0;          // m, summed over scans
+  double residual_to_sensor = 0.0;  // m, summed over matches
+};
+
+struct TravelFrame {
+  Vec3 along, across, up;
+  explicit TravelFrame(const Vec3& velocity)
+      : along(velocity.normalized()),
+        across(Vec3::UnitZ().cross(along).normalized()),
+        up(along.cross(across)) {}
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Registration bias against a map built at the true poses (simulator)");
+  sim::ScenarioOptions options;
+  options.name = "park";
+  options.duration = 60.0;
+  int keyframes = 25;
+  double edge_leaf = 0.0, plane_leaf = 0.0, scan_plane_leaf = 0.0;
+  app.add_option("--scenario", options.name, "simulator scenario");
+  app.add_option("--duration", options.duration, "seconds simulated");
+  app.add_option("--keyframes", keyframes, "keyframes in the local map")->check(CLI::PositiveNumber);
+  app.add_flag("--noise-free", options.noise_free, "exact ranges");
+  app.add_option("--edge-leaf", edge_leaf, "map edge leaf, m (default: the scenario's config)");
+  app.add_option("--plane-leaf", plane_leaf, "map plane leaf, m");
+  app.add_option("--scan-plane-leaf", scan_plane_leaf, "scan plane downsampling leaf, m");
+  CLI11_PARSE(app, argc, argv);
+
+  const sim::Scenario sc = sim::makeScenario(options);
+  Config config = parseConfig(sim::paramsYaml(sc), "simulated " + options.name);
+  if (edge_leaf > 0.0) config.features.mapping_corner_leaf = edge_leaf;
+  if (plane_leaf > 0.0) config.features.mapping_surf_leaf = plane_leaf;
+  if (scan_plane_leaf > 0.0) config.features.odometry_surf_leaf = scan_plane_leaf;
+  const frontend::test::WorldTruth truth(sc.world);
+  registration::LocalMap map(registration::localMapParamsFrom(config));
+  registration::MatcherParams matcher = registration::matcherParamsFrom(config);
+  matcher.degeneracy_threshold = 0.0;  // as the odometry: every direction solved
+  sim::ScanOptions scan_options;
+  scan_options.noise = !options.noise_free;
+  scan_options.seed = options.seed;
+
+  std::deque<int> in_map;
+  int next_id = 0;
+  Vec3 last_keyframe = Vec3::Constant(1e300);
+  Vec3 offset_sum = Vec3::Zero(), offset_squares = Vec3::Zero();
+  int registered = 0;
+  std::map<Group, GroupSums> groups;
+  const double period = sc.lidar.period();
+  const int scans = static_cast<int>((sc.end_time - sc.start_time) / period) - 1;
+  for (int k = 1; k < scans; ++k) {
+    const double t = sc.start_time + k * period;
+    const LidarScan scan = sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, t, k, scan_options);
+    Trajectory true_imu;
+    for (double s = t - 0.02; s <= t + period + 0.02; s += 0.005)
+      true_imu.push_back({s, sc.trajectory.pose(s)});
+    const frontend::FrontEndResult fe = frontend::processScan(scan, true_imu, sc.T_imu_lidar, config, std::nullopt);
+    const Pose T_wl = sc.trajectory.pose(fe.scan_end_time) * sc.T_imu_lidar;
+    const Vec3 sensor = T_wl.translation();
+    const Vec3 velocity = sc.trajectory.velocity(fe.scan_end_time);
+    if (velocity.norm() > 0.5 && !in_map.empty()) {
+      const TravelFrame frame(velocity);
+      const auto reg = registration::registerScan(map, fe.features.edges, fe.features.planes, T_wl, matcher);
+      const Vec3 d = reg.T_world_lidar.translation() - sensor;
+      const Vec3 offset(d.dot(frame.along), d.dot(frame.across), d.dot(frame.up));
+      offset_sum += offset;
+      offset_squares += offset.cwiseProduct(offset);
+      ++registered;
+      // The first Gauss-Newton step at the truth, point by point.
+      registration::Associator associator(map, fe.features.edges, fe.features.planes, matcher.association);
+      const registration::Correspondences c = associator.associate(T_wl);
+      const auto ne = registration::buildNormalEquations(c, T_wl, false);
+      const registration::Matrix6d H_inverse = ne.H.inverse();
+      const Eigen::Matrix3d R = T_wl.linear();
+      auto add = [&](bool plane, const Vec3& p_lidar, const registration::Vector6d& Jtr, double to_sensor) {
+        const Vec3 p = T_wl * p_lidar;
+        GroupSums& g = groups[{plane, truth.at(p, 0.1).site, (p - sensor).dot(frame.along) < 0.0}];
+        ++g.matches;
+        g.step_along -= (H_inverse * Jtr).head<3>().dot(frame.along);
+        g.residual_to_sensor += to_sensor;
+      };
+      for (const auto& line : c.lines) {
+        registration::Matrix36d J;
+        const Vec3& p_lidar = line.point_lidar;
+        const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), p_lidar, &J);
+        const Vec3 off_line = (T_wl * p_lidar) - line.line_point;
+        const Vec3 perpendicular = off_line - line.direction * line.direction.dot(off_line);
+        add(false, line.point_lidar, line.weight * J.transpose() * r,
+            perpendicular.dot((sensor - T_wl * p_lidar).normalized()));
+      }
+      for (const auto& plane : c.planes) {
+        registration::Matrix16d J;
+        const double r = registration::planeResidual(plane, R, T_wl.translation(), plane.point_lidar, &J);
+        const bool sensor_in_front = plane.normal.dot(sensor) + plane.offset > 0.0;
+        add(true, plane.point_lidar, plane.weight * r * J.transpose(), sensor_in_front ? r : -r);
+      }
+    }
+    if ((sensor - last_keyframe).norm() >= config.mapping.keyframe_dist) {
+      map.addKeyframe(next_id, registration::transformCloud(fe.features.edges, T_wl),
+                      registration::transformCloud(fe.features.planes, T_wl));
+      in_map.push_back(next_id++);
+      last_keyframe = sensor;
+      if (static_cast<int>(in_map.size()) > keyframes) {
+        map.removeKeyframe(in_map.front());
+        in_map.pop_front();
+      }
+    }
+  }
+  if (registered == 0) {
+    std::fprintf(stderr, "no scan registered while moving (duration too short?)\n");
+    return 1;
+  }
+  const Vec3 mean = offset_sum / registered;
+  const Vec3 rms = (offset_squares / registered).cwiseSqrt();
+  std::printf("%s, %d scans registered from the truth (map: %d keyframes, leaves %.2f / %.2f m, scan planes %.2f m%s)\n\n",
+              options.name.c_str(), registered, keyframes, config.features.mapping_corner_leaf,
+              config.features.mapping_surf_leaf, config.features.odometry_surf_leaf,
+              options.noise_free ? ", noise-free" : "");
+  std::printf("| offset, mm | along travel | across | up |\n|---|---|---|---|\n");
+  std::printf("| mean | %+.2f | %+.2f | %+.2f |\n", 1e3 * mean.x(), 1e3 * mean.y(), 1e3 * mean.z());
+  std::printf("| rms | %.2f | %.2f | %.2f |\n\n", 1e3 * rms.x(), 1e3 * rms.y(), 1e3 * rms.z());
+  std::printf("| feature | on | where | matches per scan | step along travel, mm per scan | mean residual toward the sensor, mm |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& [group, g] : groups) {
+    const auto& [plane, site, behind] = group;
+    std::printf("| %s | %s | %s | %.1f | %+.2f | %+.1f |\n", plane ? "plane" : "edge",
+                frontend::test::toString(site), behind ? "behind" : "ahead",
+                static_cast<double>(g.matches) / registered, 1e3 * g.step_along / registered,
+                1e3 * g.residual_to_sensor / static_cast<double>(g.matches));
+  }
+  return 0;
+}
