@@ -1,5 +1,5 @@
 liosam_module(pipeline
-  SOURCES background_maps.cpp corrected_trajectory.cpp extrinsic_check.cpp extrinsic_residuals.cpp ground_plane.cpp lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
+  SOURCES corrected_trajectory.cpp extrinsic_check.cpp extrinsic_residuals.cpp ground_plane.cpp lio_sam_system.cpp offline_run.cpp run_outputs.cpp run_summary.cpp
           world_map.cpp
   DEPS liosam_io liosam_output liosam_odometry liosam_graph nlohmann_json::nlohmann_json spdlog::spdlog)
 
@@ -8,9 +8,9 @@ add_library(liosam INTERFACE)
 target_link_libraries(liosam INTERFACE liosam_pipeline)
 
 # The extrinsic check's parts on synthetic clouds and rotations, the run summary, the saved
-# map's voxel merge and its building during the run (< 1 s).
+# map's voxel merge (< 1 s).
 liosam_test(pipeline_parts_test
-  SOURCES background_maps_test.cpp extrinsic_check_test.cpp run_summary_test.cpp world_map_test.cpp
+  SOURCES extrinsic_check_test.cpp run_summary_test.cpp world_map_test.cpp
   DEPS liosam_pipeline)
 
 liosam_test(pipeline_test

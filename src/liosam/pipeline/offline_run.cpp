@@ -76,7 +76,7 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   reader_options.unknown_gps_variance = graph::unknownFixVariance(config);
   io::BagReader bag(options.bag, reader_options);
   bag.selectTopics(inputTopics(config, bag));
-  RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar, config.output.map_leaf);
+  RunOutputs outputs(options.out_dir, config.extrinsic.T_imu_lidar);
   LioSamSystem lio(config);
   RunStatistics stats;
 
@@ -90,14 +90,13 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
     for (const auto& r : results) {
       outputs.writeScan(r);
       stats.add(r);
-      // The full cloud goes to disk and to the maps being built; it is not kept here.
+      // The full cloud goes to disk: only the map at the end reads it again.
       if (r.keyframe_id) {
-        const auto id = static_cast<std::size_t>(*r.keyframe_id);
-        outputs.addKeyframe(*r.keyframe_id, lio.keyframes()[id], lio.keyframePoses()[id],
-                            lio.takeKeyframeCloud(*r.keyframe_id));
+        const int id = *r.keyframe_id;
+        outputs.writeKeyframeCloud(id, lio.keyframes()[static_cast<std::size_t>(id)].t,
+                                   lio.takeKeyframeCloud(id));
       }
     }
-    if (lio.corrections() > 0) outputs.keyframesMoved();
   };
   bool interrupted = false;
   bool cut = false;  // --duration reached: scans still waiting for IMU past the cut are dropped
@@ -133,7 +132,8 @@ nlohmann::json runBag(const Config& config, const RunOptions& options,
   progress.finish(progressText(stats, lio));
   const auto maps_start = std::chrono::steady_clock::now();
   outputs.writeCorrectedTrajectory(lio.correctedTrajectory());
-  outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph());
+  outputs.writeMaps(lio.keyframes(), lio.keyframePoses(), lio.graph().exportGraph(),
+                    config.output.map_leaf);
   const double maps_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - maps_start).count();
 

@@ -52,11 +52,10 @@ std::vector<MapPoint> cloudMap(const std::string& path, const std::vector<Pose>&
 
 }  // namespace
 
-RunOutputs::RunOutputs(const std::string& dir, const Pose& T_imu_lidar, double map_leaf)
-    : dir_(prepare(dir)), T_imu_lidar_(T_imu_lidar), map_leaf_(map_leaf),
+RunOutputs::RunOutputs(const std::string& dir, const Pose& T_imu_lidar)
+    : dir_(prepare(dir)), T_imu_lidar_(T_imu_lidar),
       online_(dir_ + "/trajectory_online.tum", TrajectoryFormat::Tum),
-      clouds_(dir_ + "/keyframe_clouds.bin"),
-      maps_(map_leaf, T_imu_lidar) {
+      clouds_(dir_ + "/keyframe_clouds.bin") {
   tum_.emplace(dir_ + "/trajectory.tum", TrajectoryFormat::Tum);
   kitti_.emplace(dir_ + "/trajectory_kitti.txt", TrajectoryFormat::Kitti);
   lidar_tum_.emplace(dir_ + "/trajectory_lidar.tum", TrajectoryFormat::Tum);
@@ -71,13 +70,9 @@ void RunOutputs::writeScan(const odometry::ScanResult& result) {
   lidar_tum_->write({result.stamp, result.T_world_imu_at_stamp * T_imu_lidar_});
 }
 
-void RunOutputs::addKeyframe(int id, const odometry::Keyframe& keyframe, const Pose& T_world_imu,
-                             frontend::PointCloud cloud) {
-  clouds_.append(id, keyframe.t, cloud);
-  maps_.add(id, T_world_imu, std::move(cloud), keyframe.edges, keyframe.planes);
+void RunOutputs::writeKeyframeCloud(int id, double t, const frontend::PointCloud& cloud) {
+  clouds_.append(id, t, cloud);
 }
-
-void RunOutputs::keyframesMoved() { maps_.stop(); }
 
 void RunOutputs::writeCorrectedTrajectory(const Trajectory& corrected) {
   tum_.reset();
@@ -91,28 +86,21 @@ void RunOutputs::writeCorrectedTrajectory(const Trajectory& corrected) {
 }
 
 void RunOutputs::writeMaps(const std::vector<odometry::Keyframe>& keyframes,
-                           const std::vector<Pose>& poses, const PoseGraphExport& graph) {
+                           const std::vector<Pose>& poses, const PoseGraphExport& graph,
+                           double map_leaf) {
   Trajectory stamped;
   for (std::size_t i = 0; i < keyframes.size() && i < poses.size(); ++i)
     stamped.push_back({keyframes[i].t, poses[i]});
   writeTrajectory(dir_ + "/keyframes.tum", stamped, TrajectoryFormat::Tum);
   writeG2o(dir_ + "/graph.g2o", graph);
-  if (std::optional<SavedMaps> built = maps_.finish(poses)) {
-    tbb::parallel_invoke([&] { writePcd(dir_ + "/map_cloud.pcd", built->cloud); },
-                         [&] {
-                           writePcd(dir_ + "/map_edges.pcd", built->edges);
-                           writePcd(dir_ + "/map_planes.pcd", built->planes);
-                         });
-    return;
-  }
   using K = odometry::Keyframe;
   const auto write = [&](const char* name, frontend::PointCloud K::*cloud) {
-    writePcd(dir_ + name, worldMap(keyframes, poses, cloud, map_leaf_, T_imu_lidar_));
+    writePcd(dir_ + name, worldMap(keyframes, poses, cloud, map_leaf, T_imu_lidar_));
   };
   // Three independent maps: the full cloud (most points, read back from the keyframe cloud
   // file) on one core, edges and planes on the other.
   tbb::parallel_invoke(
-      [&] { writePcd(dir_ + "/map_cloud.pcd", cloudMap(clouds_.path(), poses, map_leaf_, T_imu_lidar_)); },
+      [&] { writePcd(dir_ + "/map_cloud.pcd", cloudMap(clouds_.path(), poses, map_leaf, T_imu_lidar_)); },
       [&] {
         write("/map_edges.pcd", &K::edges);
         write("/map_planes.pcd", &K::planes);

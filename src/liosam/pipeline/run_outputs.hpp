@@ -12,8 +12,7 @@
 //                           keyframe is made (output/keyframe_cloud_file.hpp): the run does
 //                           not keep these clouds in memory
 //   map_edges.pcd, map_planes.pcd, map_cloud.pcd   keyframe clouds at the graph's poses in
-//                           the world frame, voxel-downsampled (at the end and on Ctrl-C;
-//                           built during the run while no keyframe has moved)
+//                           the world frame, voxel-downsampled (at the end and on Ctrl-C)
 //   graph.g2o               keyframe pose graph: odometry, loop and GPS factors
 //   summary.json            counts, timings, real-time factor, peak memory
 // Nothing outside the folder is touched; existing files of these names are replaced.
@@ -27,42 +26,33 @@
 #include "liosam/output/g2o_file.hpp"
 #include "liosam/output/keyframe_cloud_file.hpp"
 #include "liosam/output/trajectory_file.hpp"
-#include "liosam/pipeline/background_maps.hpp"
 
 namespace liosam::pipeline {
 
 class RunOutputs {
  public:
   /// Creates `dir` if needed; throws std::runtime_error naming it when it cannot be written.
-  /// `map_leaf` (m) is the saved maps' voxel size.
-  RunOutputs(const std::string& dir, const Pose& T_imu_lidar, double map_leaf);
+  RunOutputs(const std::string& dir, const Pose& T_imu_lidar);
 
   void writeScan(const odometry::ScanResult& result);
-  /// Keyframe `id` as it is made, at the graph's pose T_world_imu: appends its full cloud
-  /// (lidar frame) to keyframe_clouds.bin and hands it, with its edges and planes, to the maps
-  /// built during the run (background_maps.hpp).
-  void addKeyframe(int id, const odometry::Keyframe& keyframe, const Pose& T_world_imu,
-                   frontend::PointCloud cloud);
-  /// The graph moved keyframes: the maps are built at the end, from the final poses.
-  void keyframesMoved();
+  /// Appends keyframe `id`'s full cloud (lidar frame) to keyframe_clouds.bin, which
+  /// writeMaps reads map_cloud.pcd from.
+  void writeKeyframeCloud(int id, double t, const frontend::PointCloud& cloud);
   /// Replaces the streamed trajectory files by `corrected` (atomically, file by file).
   void writeCorrectedTrajectory(const Trajectory& corrected);
-  /// Keyframe poses, maps and graph; `poses` are the keyframes' T_world_imu by id. The maps
-  /// built during the run are written when no keyframe moved; otherwise the full-cloud map is
-  /// made from keyframe_clouds.bin and the edge and plane maps from `keyframes`.
+  /// Keyframe poses, maps and graph; `poses` are the keyframes' T_world_imu by id. The
+  /// full-cloud map is made from keyframe_clouds.bin, the edge and plane maps from `keyframes`.
   void writeMaps(const std::vector<odometry::Keyframe>& keyframes, const std::vector<Pose>& poses,
-                 const PoseGraphExport& graph);
+                 const PoseGraphExport& graph, double map_leaf);
   void writeSummary(const nlohmann::json& summary);
   const std::string& dir() const { return dir_; }
 
  private:
   std::string dir_;
   Pose T_imu_lidar_;
-  double map_leaf_;
   TrajectoryWriter online_;
   std::optional<TrajectoryWriter> tum_, kitti_, lidar_tum_;
   KeyframeCloudWriter clouds_;
-  BackgroundMaps maps_;
 };
 
 }  // namespace liosam::pipeline
