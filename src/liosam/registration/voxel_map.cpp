@@ -19,6 +19,12 @@ std::int64_t toFixedPoint(float coordinate) {
 }
 
 constexpr double kMaxLeavesPerCellSide = 1024;  // 1024^3 codes fit in 32 bits
+/// Cell width in search radii. A query's ball then overlaps at most 2 cells per axis (3 when
+/// it starts within rounding of a border), 8 in all, where cells one radius wide gave up to
+/// 27 hash lookups. Measured on the drive (LIO-odom, outputs identical, 2 interleaved runs
+/// each): registration 2.90-2.95 ms per scan at 1 radius, 2.85 at 1.5, 2.79-2.81 at 2, 2.80-2.82
+/// at 3; map update 0.68 -> 0.62-0.66 ms; 0.7 radius: 3.38 ms.
+constexpr double kCellWidthInRadii = 2.0;
 
 }  // namespace
 
@@ -28,10 +34,11 @@ VoxelMap::VoxelMap(double leaf, double search_radius)
     throw std::invalid_argument("VoxelMap: leaf and search radius must be > 0");
   }
   // A leaf's code in its cell (leafCode) takes n^3 values for n leaves per cell side.
-  if (search_radius / leaf > kMaxLeavesPerCellSide) {
-    throw std::invalid_argument("VoxelMap: search radius must be at most 1024 leaves");
+  const double leaves_per_side = std::ceil(kCellWidthInRadii * search_radius / leaf - 1e-9);
+  if (leaves_per_side > kMaxLeavesPerCellSide) {
+    throw std::invalid_argument("VoxelMap: search radius must be at most 512 leaves");
   }
-  leaves_per_cell_ = std::max(1, static_cast<int>(std::ceil(1.0 * search_radius / leaf - 1e-9)));
+  leaves_per_cell_ = std::max(1, static_cast<int>(leaves_per_side));
   cell_size_ = leaves_per_cell_ * leaf;
 }
 

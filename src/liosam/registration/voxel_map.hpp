@@ -20,7 +20,7 @@
 // are exact: removing a keyframe subtracts exactly what it added, and the centroid does not
 // depend on the order in which keyframes came and went. Each keyframe remembers its per-leaf
 // sums for that. The leaves are stored in a hash table of *cells* (an integer number of
-// leaves wide, at least the search radius), each holding its leaves' points contiguously.
+// leaves wide, at least twice the search radius), each holding its leaves' points contiguously.
 //
 // Determinism: integer sums and knn's total order (distance, then x, y, z) make every
 // result depend only on the set of keyframes in the map, not on the order of insertions and
@@ -60,7 +60,7 @@ class VoxelMap {
  public:
   /// `leaf` is the downsampling leaf (m); knn finds every map point within
   /// `search_radius` (m) of the query. Throws std::invalid_argument unless both are > 0 and
-  /// the radius is at most 1024 leaves.
+  /// the radius is at most 512 leaves.
   VoxelMap(double leaf, double search_radius);
 
   /// Adds keyframe `id`'s world-frame points. Throws std::invalid_argument if `id` is

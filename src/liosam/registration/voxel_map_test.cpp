@@ -119,8 +119,8 @@ TEST(VoxelMap, RejectsDuplicateIdsAndBadArguments) {
   EXPECT_THROW(map.knn(Eigen::Vector3d::Zero(), 0), std::invalid_argument);
   EXPECT_THROW(map.knn(Eigen::Vector3d::Zero(), Neighbors::kCapacity + 1), std::invalid_argument);
   EXPECT_THROW(VoxelMap(0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(VoxelMap(0.001, 2.0), std::invalid_argument);  // 2000 leaves per cell side
-  EXPECT_NO_THROW(VoxelMap(0.001, 1.0));
+  EXPECT_THROW(VoxelMap(0.001, 0.6), std::invalid_argument);  // 1200 leaves per cell side
+  EXPECT_NO_THROW(VoxelMap(0.001, 0.5));
 }
 
 TEST(LocalMap, RemovingKeyframesLeavesTheMapOfTheOthers) {
