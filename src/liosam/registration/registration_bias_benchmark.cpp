@@ -115,8 +115,7 @@ int main(int argc, char** argv) {
       const auto ne = registration::buildNormalEquations(c, T_wl, false);
       const registration::Matrix6d H_inverse = ne.H.inverse();
       const Eigen::Matrix3d R = T_wl.linear();
-      auto add = [&](bool plane, const Vec3& p_lidar, const registration::Vector6d& Jtr, double to_sensor) {
-        const Vec3 p = T_wl * p_lidar;
+      auto add = [&](bool plane, const Vec3& p, const registration::Vector6d& Jtr, double to_sensor) {
         GroupSums& g = groups[{plane, truth.at(p, 0.1).site, (p - sensor).dot(frame.along) < 0.0}];
         ++g.matches;
         g.step_along -= (H_inverse * Jtr).head<3>().dot(frame.along);
@@ -124,18 +123,17 @@ int main(int argc, char** argv) {
       };
       for (const auto& line : c.lines) {
         registration::Matrix36d J;
-        const Vec3& p_lidar = line.point_lidar;
-        const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), p_lidar, &J);
-        const Vec3 off_line = (T_wl * p_lidar) - line.line_point;
-        const Vec3 perpendicular = off_line - line.direction * line.direction.dot(off_line);
-        add(false, line.point_lidar, line.weight * J.transpose() * r,
-            perpendicular.dot((sensor - T_wl * p_lidar).normalized()));
+        const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), line.point_lidar, &J);
+        const Vec3 p = T_wl * line.point_lidar;
+        // r = u x (p - a), so the part of p - a perpendicular to the line is r x u.
+        add(false, p, line.weight * J.transpose() * r,
+            r.cross(line.direction).dot((sensor - p).normalized()));
       }
       for (const auto& plane : c.planes) {
         registration::Matrix16d J;
         const double r = registration::planeResidual(plane, R, T_wl.translation(), plane.point_lidar, &J);
         const bool sensor_in_front = plane.normal.dot(sensor) + plane.offset > 0.0;
-        add(true, plane.point_lidar, plane.weight * r * J.transpose(), sensor_in_front ? r : -r);
+        add(true, T_wl * plane.point_lidar, plane.weight * r * J.transpose(), sensor_in_front ? r : -r);
       }
     }
     if ((sensor - last_keyframe).norm() >= config.mapping.keyframe_dist) {

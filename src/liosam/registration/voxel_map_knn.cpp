@@ -66,7 +66,7 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
                                  inverse_cell);
   const VoxelKey hi = voxelKeyOf(query.x() + reach, query.y() + reach, query.z() + reach,
                                  inverse_cell);
-  constexpr int kMaxSpan = 4;  // cells are at least the radius wide (2 radii: voxel_map.cpp)
+  constexpr int kMaxSpan = 4;  // cells two radii wide (voxel_map.cpp): a ball spans at most 3
   double axis_d2[3][kMaxSpan];
   for (int a = 0; a < 3; ++a) {
     for (int c = 0; c <= hi(a) - lo(a) && c < kMaxSpan; ++c) {
