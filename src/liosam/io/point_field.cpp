@@ -1,24 +1,9 @@
 #include "liosam/io/point_field.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 namespace liosam::io {
-namespace {
-
 using sensor_msgs::PointField;
-
-template <typename T>
-double load(const std::uint8_t* src, bool swap) {
-  std::uint8_t bytes[sizeof(T)];
-  std::memcpy(bytes, src, sizeof(T));
-  if (swap) std::reverse(bytes, bytes + sizeof(T));
-  T value;
-  std::memcpy(&value, bytes, sizeof(T));
-  return static_cast<double>(value);
-}
-
-}  // namespace
 
 std::size_t datatypeSize(std::uint8_t datatype) {
   switch (datatype) {
@@ -56,21 +41,6 @@ std::optional<FieldSlot> findField(const std::vector<sensor_msgs::PointField>& f
     }
   }
   return std::nullopt;
-}
-
-double readField(const std::uint8_t* point, const FieldSlot& slot, bool swap) {
-  const std::uint8_t* src = point + slot.offset;
-  switch (slot.datatype) {
-    case PointField::INT8: return load<std::int8_t>(src, swap);
-    case PointField::UINT8: return load<std::uint8_t>(src, swap);
-    case PointField::INT16: return load<std::int16_t>(src, swap);
-    case PointField::UINT16: return load<std::uint16_t>(src, swap);
-    case PointField::INT32: return load<std::int32_t>(src, swap);
-    case PointField::UINT32: return load<std::uint32_t>(src, swap);
-    case PointField::FLOAT32: return load<float>(src, swap);
-    case PointField::FLOAT64: return load<double>(src, swap);
-    default: return 0.0;
-  }
 }
 
 }  // namespace liosam::io
