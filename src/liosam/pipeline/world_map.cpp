@@ -28,17 +28,15 @@ void WorldMap::add(const registration::PointCloud& cloud_lidar, const Pose& T_wo
     if (i < n) {
       const auto next = static_cast<std::int32_t>(sums_.size());
       const auto voxel = static_cast<std::uint32_t>(index_of_.emplace(keys_[i], next));
-      if (voxel == sums_.size()) {
-        sums_.push_back(Eigen::Vector3d::Zero());
-        counts_.push_back(0);
-      }
+      if (voxel == sums_.size()) sums_.emplace_back();
       __builtin_prefetch(&sums_[voxel]);
       voxel_of_[i] = voxel;
     }
     if (i >= kAhead) {
       const std::size_t j = i - kAhead;
-      sums_[voxel_of_[j]] += points[j].cast<double>();
-      ++counts_[voxel_of_[j]];
+      VoxelSum& v = sums_[voxel_of_[j]];
+      v.sum += points[j].cast<double>();
+      ++v.count;
     }
   }
 }
@@ -48,12 +46,11 @@ std::vector<MapPoint> WorldMap::takePoints() {
   std::vector<MapPoint> points;
   points.reserve(sums_.size());
   for (std::size_t v = 0; v < sums_.size(); ++v) {
-    const Eigen::Vector3f p = (sums_[v] / static_cast<double>(counts_[v])).cast<float>();
+    const Eigen::Vector3f p = (sums_[v].sum / static_cast<double>(sums_[v].count)).cast<float>();
     points.push_back({p.x(), p.y(), p.z(), 0.f});
   }
   index_of_.clear();
   sums_ = {};
-  counts_ = {};
   return points;
 }
 

@@ -42,8 +42,13 @@ class WorldMap {
  private:
   double leaf_, inverse_leaf_;
   registration::VoxelHashTable index_of_;  // voxel key -> voxel number (first appearance)
-  std::vector<Eigen::Vector3d, HugePageAllocator<Eigen::Vector3d>> sums_;  // by voxel number
-  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> counts_;
+  /// A voxel's sum and number of points, side by side: one cache miss per point where two
+  /// arrays took two (world_map_benchmark on the drive: 620-647 -> 597-615 ms).
+  struct VoxelSum {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::uint64_t count = 0;
+  };
+  std::vector<VoxelSum, HugePageAllocator<VoxelSum>> sums_;  // by voxel number
   std::vector<MapPoint> kept_;                // leaf <= 0
   std::vector<registration::VoxelKey> keys_;  // scratch: the voxel of each point being added
   std::vector<std::uint32_t> voxel_of_;       // scratch: the number of that voxel
