@@ -112,6 +112,26 @@ void BM_RingFeatures(benchmark::State& state) {
 }
 BENCHMARK(BM_RingFeatures)->Unit(benchmark::kMillisecond);
 
+// The main thread's share of the features (completeScan): gathering the chosen points of the
+// de-skewed cloud and downsampling the plane candidates; on a simulated walking scan.
+void BM_GatherRingFeaturesSimulatedWalk(benchmark::State& state) {
+  sim::ScenarioOptions options;
+  options.name = "walking";
+  options.duration = 12.0;
+  const sim::Scenario sc = sim::makeScenario(options);
+  const LidarScan scan =
+      sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, sc.start_time + 10.0, 0);
+  const Config config;
+  ProjectionCounts counts;
+  const ProjectedScan projected = projectToRangeImage(scan.points, config.lidar, &counts);
+  PointCloud points;
+  for (const auto& p : projected.points) points.push_back(p.xyz);
+  const RingFeatureChoice choice = chooseRingFeatures(projected, config.features);
+  for (auto _ : state) benchmark::DoNotOptimize(gatherRingFeatures(choice, points, config.features));
+  state.counters["plane_candidates"] = static_cast<double>(choice.plane_candidates.size());
+}
+BENCHMARK(BM_GatherRingFeaturesSimulatedWalk)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace liosam::frontend
 

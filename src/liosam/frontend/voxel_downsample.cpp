@@ -1,9 +1,10 @@
 #include "liosam/frontend/voxel_downsample.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <limits>
+
+#include "liosam/core/rounding.hpp"
 
 namespace liosam::frontend {
 namespace {
@@ -17,54 +18,71 @@ constexpr std::uint64_t kEmpty = std::numeric_limits<std::uint64_t>::max();
 std::uint64_t voxelKey(const Eigen::Vector3f& p, double inv_leaf) {
   std::uint64_t key = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    const double v = std::floor(static_cast<double>(p[axis]) * inv_leaf);
+    const double v = static_cast<double>(p[axis]) * inv_leaf;
     if (!(v >= -kKeyOffset && v < kKeyOffset)) return kEmpty;
-    key = (key << kKeyBits) | static_cast<std::uint64_t>(static_cast<std::int64_t>(v) + kKeyOffset);
+    key = (key << kKeyBits) | static_cast<std::uint64_t>(floorToInt64(v) + kKeyOffset);
   }
   return key;
 }
 
-struct Voxel {
-  std::uint64_t key = kEmpty;
-  std::size_t first = 0;  // lowest input index in the voxel
+/// An occupied voxel's points so far: their sum, number and lowest input index.
+struct VoxelSum {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::size_t count = 0;
+  std::uint32_t count = 0;
+  std::uint32_t first = 0;
 };
 
-/// The occupied voxels sorted by key (found through an open-addressing hash table of
-/// indices into the voxel list, then sorted).
-std::vector<Voxel> occupiedVoxels(const PointCloud& points, double leaf) {
+/// A voxel's key and its number in order of first appearance: sorting these 16-byte pairs,
+/// not the sums, orders the voxels (BM_GatherRingFeaturesSimulatedWalk: 93 -> 88 us; the
+/// keys by floorToInt64 instead of std::floor: 70 us).
+struct KeyedVoxel {
+  std::uint64_t key;
+  std::uint32_t number;
+};
+
+struct OccupiedVoxels {
+  std::vector<VoxelSum> sums;      // by number (first appearance)
+  std::vector<KeyedVoxel> sorted;  // by key
+};
+
+/// The occupied voxels (found through an open-addressing hash table of voxel numbers), with
+/// their order by key.
+OccupiedVoxels occupiedVoxels(const PointCloud& points, double leaf) {
   constexpr std::uint32_t kFree = std::numeric_limits<std::uint32_t>::max();
   std::size_t capacity = 16;
   while (capacity < points.size() + points.size() / 2) capacity *= 2;
   std::vector<std::uint32_t> table(capacity, kFree);
-  std::vector<Voxel> voxels;
-  voxels.reserve(points.size());
+  OccupiedVoxels out;
+  out.sums.reserve(points.size() / 2);
+  out.sorted.reserve(points.size() / 2);
   const double inv_leaf = 1.0 / leaf;
   // Points come ring by ring, so a point is often in its predecessor's voxel: that one is
   // checked before the table.
   std::uint32_t last = kFree;
+  std::uint64_t last_key = kEmpty;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::uint64_t key = voxelKey(points[i], inv_leaf);
     if (key == kEmpty) continue;
-    if (last == kFree || voxels[last].key != key) {
+    if (last == kFree || last_key != key) {
       std::size_t slot = ((key * 0x9E3779B97F4A7C15ull) >> 20) & (capacity - 1);
-      while (table[slot] != kFree && voxels[table[slot]].key != key) {
+      while (table[slot] != kFree && out.sorted[table[slot]].key != key) {
         slot = (slot + 1) & (capacity - 1);
       }
       if (table[slot] == kFree) {
-        table[slot] = static_cast<std::uint32_t>(voxels.size());
-        voxels.push_back({key, i, Eigen::Vector3d::Zero(), 0});
+        table[slot] = static_cast<std::uint32_t>(out.sums.size());
+        out.sorted.push_back({key, table[slot]});
+        out.sums.push_back({Eigen::Vector3d::Zero(), 0, static_cast<std::uint32_t>(i)});
       }
       last = table[slot];
+      last_key = key;
     }
-    Voxel& v = voxels[last];
+    VoxelSum& v = out.sums[last];
     v.sum += points[i].cast<double>();
     ++v.count;
   }
-  std::sort(voxels.begin(), voxels.end(),
-            [](const Voxel& a, const Voxel& b) { return a.key < b.key; });
-  return voxels;
+  std::sort(out.sorted.begin(), out.sorted.end(),
+            [](const KeyedVoxel& a, const KeyedVoxel& b) { return a.key < b.key; });
+  return out;
 }
 
 }  // namespace
@@ -76,9 +94,12 @@ PointCloud voxelDownsample(const PointCloud& points, double leaf) {
                  [](const Eigen::Vector3f& p) { return p.allFinite(); });
     return out;
   }
-  const std::vector<Voxel> voxels = occupiedVoxels(points, leaf);
-  out.reserve(voxels.size());
-  for (const Voxel& v : voxels) out.push_back((v.sum / static_cast<double>(v.count)).cast<float>());
+  const OccupiedVoxels voxels = occupiedVoxels(points, leaf);
+  out.reserve(voxels.sorted.size());
+  for (const KeyedVoxel& k : voxels.sorted) {
+    const VoxelSum& v = voxels.sums[k.number];
+    out.push_back((v.sum / static_cast<double>(v.count)).cast<float>());
+  }
   return out;
 }
 
@@ -90,9 +111,9 @@ std::vector<std::size_t> voxelRepresentatives(const PointCloud& points, double l
     }
     return out;
   }
-  const std::vector<Voxel> voxels = occupiedVoxels(points, leaf);
-  out.reserve(voxels.size());
-  for (const Voxel& v : voxels) out.push_back(v.first);
+  const OccupiedVoxels voxels = occupiedVoxels(points, leaf);
+  out.reserve(voxels.sorted.size());
+  for (const KeyedVoxel& k : voxels.sorted) out.push_back(voxels.sums[k.number].first);
   return out;
 }
 

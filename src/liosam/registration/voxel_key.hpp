@@ -8,20 +8,18 @@
 
 #include <Eigen/Core>
 
+#include "liosam/core/rounding.hpp"
+
 namespace liosam::registration {
 
 using VoxelKey = Eigen::Vector3i;
 
-/// floor(v) as an int, for |v| < 2^31 (without a libm call on plain x86-64).
-inline int floorToInt(double v) {
-  const int i = static_cast<int>(v);
-  return i - (v < static_cast<double>(i) ? 1 : 0);
-}
-
-/// Voxel holding the point (x, y, z) for a grid of size `inverse_size`^-1.
+/// Voxel holding the point (x, y, z) for a grid of size `inverse_size`^-1 (coordinates
+/// within 2^31 voxels of the origin).
 inline VoxelKey voxelKeyOf(double x, double y, double z, double inverse_size) {
-  return VoxelKey(floorToInt(x * inverse_size), floorToInt(y * inverse_size),
-                  floorToInt(z * inverse_size));
+  return VoxelKey(static_cast<int>(floorToInt64(x * inverse_size)),
+                  static_cast<int>(floorToInt64(y * inverse_size)),
+                  static_cast<int>(floorToInt64(z * inverse_size)));
 }
 
 /// Spatial hash of Teschner et al. (2003), as KISS-ICP uses it.

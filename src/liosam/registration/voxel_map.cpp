@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "liosam/core/rounding.hpp"
+
 namespace liosam::registration {
 
 namespace {
@@ -15,7 +17,7 @@ int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; }
 constexpr double kFixedPointScale = 1048576.0;
 
 std::int64_t toFixedPoint(float coordinate) {
-  return std::llround(static_cast<double>(coordinate) * kFixedPointScale);
+  return roundHalfAwayFromZero(static_cast<double>(coordinate) * kFixedPointScale);
 }
 
 constexpr double kMaxLeavesPerCellSide = 1024;  // 1024^3 codes fit in 32 bits
