@@ -1,7 +1,7 @@
 liosam_module(odometry
   SOURCES lidar_pose_factor.cpp marginal_prior.cpp sliding_window.cpp lidar_inertial_odometry.cpp
     imu_gap_bridge.cpp
-  DEPS liosam_imu liosam_frontend liosam_registration Ceres::ceres spdlog::spdlog)
+  DEPS liosam_imu liosam_frontend liosam_registration Ceres::ceres spdlog::spdlog TBB::tbb)
 liosam_test(odometry_test
   SOURCES factors_test.cpp sliding_window_test.cpp
   DEPS liosam_odometry)

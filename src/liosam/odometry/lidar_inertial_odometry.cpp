@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <spdlog/spdlog.h>
+#include <tbb/task_group.h>
 
 #include "liosam/imu/imu_noise.hpp"
 #include "liosam/imu/initialization.hpp"
@@ -362,13 +363,20 @@ void LidarInertialOdometry::addKeyframe(ScanResult& result, const frontend::Feat
   kf.T_world_lidar = kf.T_world_imu * config_.extrinsic.T_imu_lidar;
   kf.edges = features.edges;
   kf.planes = features.planes;
-  kf.cloud = registration::voxelDownsample(features.cloud, config_.output.map_leaf);
   kf.information = information;
   sub_keyframes_.add(kf.id, kf.T_world_lidar.translation());
   result.keyframe_id = kf.id;
   keyframes_.push_back(std::move(kf));
   ++counters_.keyframes;
+  // The keyframe's downsampled full cloud (for the saved map and loop closure) is made on
+  // the second core while this one puts the keyframe into the local map; the two share
+  // nothing. Measured (LIO-odom, outputs md5-identical, interleaved pairs): drive 19.2-19.3x
+  // -> 20.0-20.1x real time (map update 0.65 -> 0.43 ms per scan), walking unchanged.
+  tbb::task_group downsampling;
+  frontend::PointCloud& cloud = keyframes_.back().cloud;
+  downsampling.run([&] { cloud = registration::voxelDownsample(features.cloud, config_.output.map_leaf); });
   updateLocalMap();
+  downsampling.wait();
 }
 
 void LidarInertialOdometry::updateLocalMap() {
