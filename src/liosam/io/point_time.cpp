@@ -23,14 +23,16 @@ PointTimeRule choosePointTimeRule(const std::vector<double>& raw, const std::str
                                   bool floating, double stamp) {
   const double native = floating ? 1.0 : 1e-9;
   const double max_offset = maxDeviation(raw, native, 0.0);
-  if (max_offset <= kMaxSweepOffset && name != "timestamp") {
-    return {PointTimeKind::Relative, native};
-  }
+  if (isSweepOffset(max_offset, name)) return {PointTimeKind::Relative, native};
   for (double unit : {native, 1.0, 1e-3, 1e-6, 1e-9}) {
     if (maxDeviation(raw, unit, stamp) <= kMaxSweepOffset) return {PointTimeKind::Absolute, unit};
   }
   if (max_offset < kEpochThreshold) return {PointTimeKind::Relative, native};
   return {PointTimeKind::Absolute, native};
+}
+
+bool isSweepOffset(double max_abs, const std::string& name) {
+  return max_abs <= kMaxSweepOffset && name != "timestamp";
 }
 
 const char* toString(PointTimeKind kind) {

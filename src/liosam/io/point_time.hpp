@@ -32,6 +32,10 @@ struct PointTimeRule {
 PointTimeRule choosePointTimeRule(const std::vector<double>& raw, const std::string& name,
                                   bool floating, double stamp);
 
+/// Rule 1 alone: whether values whose largest magnitude (native unit) is `max_abs` are
+/// offsets within the sweep (then the rule is relative in the native unit).
+bool isSweepOffset(double max_abs, const std::string& name);
+
 const char* toString(PointTimeKind kind);
 
 }  // namespace liosam::io
