@@ -177,6 +177,26 @@ TEST(PointCloud2Decoder, AbsoluteTimestampsBecomeRelative) {
   }
 }
 
+// FLOAT32 time fields that are not offsets within the sweep go through the general rules
+// (the decoder's shortcut for Velodyne's relative float seconds does not apply to them).
+TEST(PointCloud2Decoder, Float32TimesBeyondTheSweepFollowTheGeneralRules) {
+  LidarScan late = makeScan(100, 12.0);
+  for (auto& p : late.points) p.time += 2.0f;  // 2-2.01 s after the stamp: rule 3, relative
+  DecodedCloud out = decodeCloud(encodeCloud(late, CloudLayout::Velodyne, "v"), "/v");
+  EXPECT_EQ(out.stats.time_rule.kind, PointTimeKind::Relative);
+  expectSamePoints(late, out.scan, true, true, 0.0);
+
+  LidarScan absolute = makeScan(100, 12.0);
+  for (auto& p : absolute.points) p.time += 12.0f;  // absolute seconds, named "timestamp"
+  sensor_msgs::PointCloud2 msg = encodeCloud(absolute, CloudLayout::Velodyne, "v");
+  for (auto& f : msg.fields) {
+    if (f.name == "time") f.name = "timestamp";
+  }
+  out = decodeCloud(msg, "/v");
+  EXPECT_EQ(out.stats.time_rule.kind, PointTimeKind::Absolute);
+  expectSamePoints(makeScan(100, 12.0), out.scan, true, true, 2e-6);  // float at 12 s
+}
+
 TEST(PointTimeRule, DetectsUnitsAndReference) {
   const double stamp = 1700000000.0;
   // Velodyne float seconds, relative.
