@@ -99,16 +99,22 @@ Neighbors VoxelMap::knn(const Eigen::Vector3d& query, int k) const {
   }
   Best best;
   best.k = k;
+  // Nothing farther than `bound` can enter: the radius, then the k-th distance once k are
+  // found (a tie with it still goes to offer, which orders ties by position). Kept in a
+  // local so that the loop over a cell's points compares registers only.
+  double bound = r2;
   for (int cls = 0; cls < 4; ++cls) {
     for (int c = 0; c < class_size[cls]; ++c) {
-      if (best.full() && cell_d2[cls][c] > best.worst()) continue;
+      if (cell_d2[cls][c] > bound) continue;
       const int offset = cell_offset[cls][c];
       const std::int32_t index =
           cell_index_.find(lo + VoxelKey(offset >> 4, (offset >> 2) & 3, offset & 3));
       if (index == VoxelHashTable::kAbsent) continue;
       for (const Eigen::Vector3f& pf : cells_[index].points) {
         const double d2 = squaredDistance(pf, query);
-        if (d2 <= r2) best.offer({d2, &pf});
+        if (d2 > bound) continue;
+        best.offer({d2, &pf});
+        if (best.full()) bound = best.worst();
       }
     }
   }
