@@ -1,5 +1,5 @@
 // How far scan-to-map registration lands from the truth when everything else is exact, on
-// a simulated scenario, and which matched points pull it there.
+// a simulated scenario, and how the first step from the truth splits over the matched points.
 //
 //   registration_bias_benchmark [--scenario park] [--duration 60] [--keyframes 25]
 //       [--noise-free] [--edge-leaf M] [--plane-leaf M] [--scan-plane-leaf M]
@@ -12,7 +12,9 @@
 // of the odometry. The second splits the Gauss-Newton step taken at the truth by what each
 // matched point lies on (sim_feature_truth.hpp) and whether it is ahead of the sensor or
 // behind it, with the mean residual toward the sensor (positive: the scan's point is nearer
-// the sensor than the map's line or plane).
+// the sensor than the map's line or plane). The split is of that one step, not a cause: on
+// the park the trunks take most of it, yet removing their features leaves the offset
+// (-15 -> -16 mm, 60 s), the others' steps growing in their place.
 #include <cstdio>
 #include <deque>
 #include <map>
