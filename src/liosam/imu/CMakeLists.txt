@@ -1,6 +1,7 @@
 liosam_module(imu
   SOURCES
     bias_factor.cpp
+    gravity_tilt.cpp
     imu_buffer.cpp
     imu_factor.cpp
     imu_noise.cpp

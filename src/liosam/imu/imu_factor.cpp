@@ -51,21 +51,28 @@ ImuFactor::ImuFactor(std::shared_ptr<const Preintegration> preintegration, const
   }
 }
 
-bool ImuFactor::Evaluate(double const* const* parameters, double* residuals,
-                         double** jacobians) const {
-  const Preintegration& pre = *preintegration_;
+namespace {
+
+/// The whitened residual and the Jacobians of the four state blocks, for gravity g; the raw
+/// Jacobian rows of r_v and r_p with respect to g go to *dr_dg when given.
+void evaluateFactor(const Preintegration& pre, double const* const* parameters, const Vec3& g,
+                    double* residuals, double** jacobians, Eigen::Matrix<double, 6, 3>* dr_dg) {
   const NavState si = fromArrays(pre.t0(), parameters[0], parameters[1]);
   const NavState sj = fromArrays(pre.t1(), parameters[2], parameters[3]);
   const Residual res =
-      evaluate(pre, si.q, si.p, si.v, si.bias, sj.q, sj.p, sj.v, sj.bias, gravity_);
+      evaluate(pre, si.q, si.p, si.v, si.bias, sj.q, sj.p, sj.v, sj.bias, g);
   const Mat15& S = pre.sqrtInformation();
   Eigen::Map<Vec15> residual(residuals);
   residual = S * res.r;
-  if (!jacobians) return true;
-
   const double T = pre.dt();
-  const Mat3 Ri = si.q.toRotationMatrix();
-  const Mat3 RiT = Ri.transpose();
+  const Mat3 RiT = si.q.toRotationMatrix().transpose();
+  if (dr_dg != nullptr) {
+    dr_dg->topRows<3>() = -T * RiT;
+    dr_dg->bottomRows<3>() = -0.5 * T * T * RiT;
+  }
+  if (!jacobians) return;
+
+  const Mat3 Ri = RiT.transpose();
   const Mat3 Rj = sj.q.toRotationMatrix();
   const Vec3 r_R = res.r.segment<3>(0);
   const Mat3 Jr_inv = so3::rightJacobianInverse(r_R);
@@ -108,6 +115,30 @@ bool ImuFactor::Evaluate(double const* const* parameters, double* residuals,
     Eigen::Map<Eigen::Matrix<double, 15, 9, Eigen::RowMajor>> out(jacobians[3]);
     out.leftCols<3>() = S.middleCols<3>(3) * RiT;  // r_v w.r.t. v_j
     out.rightCols<6>() = S.rightCols<6>();           // r_ba, r_bg w.r.t. ba_j, bg_j: +I
+  }
+}
+
+}  // namespace
+
+bool ImuFactor::Evaluate(double const* const* parameters, double* residuals,
+                         double** jacobians) const {
+  evaluateFactor(*preintegration_, parameters, gravity_, residuals, jacobians, nullptr);
+  return true;
+}
+
+ImuTiltFactor::ImuTiltFactor(std::shared_ptr<const Preintegration> preintegration, const Vec3& g0)
+    : factor_(std::move(preintegration), g0), g0_(g0) {}
+
+bool ImuTiltFactor::Evaluate(double const* const* parameters, double* residuals,
+                             double** jacobians) const {
+  Mat32 dg_dtilt;
+  const Vec3 g = gravityFromTilt(parameters[4], g0_, &dg_dtilt);
+  Eigen::Matrix<double, 6, 3> dr_dg;
+  const Preintegration& pre = factor_.preintegration();
+  evaluateFactor(pre, parameters, g, residuals, jacobians, &dr_dg);
+  if (jacobians && jacobians[4]) {
+    Eigen::Map<Eigen::Matrix<double, 15, 2, Eigen::RowMajor>> out(jacobians[4]);
+    out = pre.sqrtInformation().middleCols<6>(3) * (dr_dg * dg_dtilt);  // rows r_v, r_p
   }
   return true;
 }

@@ -18,6 +18,7 @@
 
 #include <ceres/sized_cost_function.h>
 
+#include "liosam/imu/gravity_tilt.hpp"
 #include "liosam/imu/preintegration.hpp"
 
 namespace liosam::imu {
@@ -39,6 +40,22 @@ class ImuFactor final : public ceres::SizedCostFunction<15, 7, 9, 7, 9> {
  private:
   std::shared_ptr<const Preintegration> preintegration_;
   Vec3 gravity_;
+};
+
+/// The same factor with gravity estimated: a fifth parameter block tilt[2] gives
+/// g = gravityFromTilt(tilt, g0) (gravity_tilt.hpp), shared by the factors of one window.
+class ImuTiltFactor final : public ceres::SizedCostFunction<15, 7, 9, 7, 9, 2> {
+ public:
+  ImuTiltFactor(std::shared_ptr<const Preintegration> preintegration, const Vec3& g0);
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+  const Preintegration& preintegration() const { return factor_.preintegration(); }
+
+ private:
+  ImuFactor factor_;  // holds (and checked) the preintegration
+  Vec3 g0_;
 };
 
 }  // namespace liosam::imu

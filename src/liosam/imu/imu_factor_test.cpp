@@ -96,6 +96,48 @@ TEST(ImuFactor, AnalyticJacobiansMatchNumericInTangentSpace) {
                               1e-5);
 }
 
+TEST(ImuTiltFactor, AnalyticJacobiansMatchNumericAndEqualTheFactorAtTheTiltedGravity) {
+  FactorFixture f;
+  NavState si = f.motion.state(0.0, f.true_bias);
+  NavState sj = f.motion.state(0.3, f.true_bias);
+  si.v += Vec3(0.2, -0.1, 0.05);
+  sj.p += Vec3(0.05, 0.1, -0.07);
+  const std::vector<double> tilt = {0.02, -0.03};
+  const ImuTiltFactor factor(f.pre, f.g);
+  expectJacobiansMatchNumeric(factor, {poseBlock(si), speedBiasBlock(si), poseBlock(sj),
+                                       speedBiasBlock(sj), tilt},
+                              1e-5);
+  const Vec3 g = gravityFromTilt(tilt.data(), f.g);
+  EXPECT_NEAR(g.norm(), f.g.norm(), 1e-12);
+  EXPECT_GT((g - f.g).norm(), 0.1);
+  const ImuFactor fixed(f.pre, g);
+  const std::vector<double> a = poseBlock(si), b = speedBiasBlock(si), c = poseBlock(sj),
+                            d = speedBiasBlock(sj);
+  const double* with_tilt[] = {a.data(), b.data(), c.data(), d.data(), tilt.data()};
+  Vec15 r_tilt, r_fixed;
+  ASSERT_TRUE(factor.Evaluate(with_tilt, r_tilt.data(), nullptr));
+  ASSERT_TRUE(fixed.Evaluate(with_tilt, r_fixed.data(), nullptr));
+  EXPECT_LT((r_tilt - r_fixed).norm(), 1e-12 * r_fixed.norm());
+}
+
+TEST(GravityTilt, JacobianMatchesNumeric) {
+  const Vec3 g0(0.0, 0.0, -9.81);
+  const double tilt[2] = {0.05, -0.02};
+  Mat32 J;
+  gravityFromTilt(tilt, g0, &J);
+  for (int k = 0; k < 2; ++k) {
+    double plus[2] = {tilt[0], tilt[1]}, minus[2] = {tilt[0], tilt[1]};
+    plus[k] += 1e-7;
+    minus[k] -= 1e-7;
+    const Vec3 numeric = (gravityFromTilt(plus, g0) - gravityFromTilt(minus, g0)) / 2e-7;
+    EXPECT_LT((J.col(k) - numeric).norm(), 1e-6) << "component " << k;
+  }
+  // A tilt about x turns gravity towards +y (right-handed), about y towards -x.
+  const double about_x[2] = {0.1, 0.0}, about_y[2] = {0.0, 0.1};
+  EXPECT_GT(gravityFromTilt(about_x, g0).y(), 0.9);
+  EXPECT_LT(gravityFromTilt(about_y, g0).x(), -0.9);
+}
+
 TEST(ImuFactor, ResidualVanishesAtTheTrueStates) {
   FactorFixture f;
   f.pre->repropagate(f.true_bias);
