@@ -63,6 +63,9 @@ lio_sam:
   mappingProcessInterval: 0.0         # s; LIO-SAM uses 0.15 (throttle); 0 matches every scan
   maxIterations: 30                   # (liosam) scan-matching iterations
   slidingWindowSize: 10               # (liosam) states in the tightly-coupled window
+  estimateGravityTilt: false          # (liosam) estimate gravity's direction in the map (the
+                                      # start's tilt, which a still start cannot tell from a
+                                      # horizontal accelerometer bias); see the README's status
   z_tollerance: 1000                  # m, LIO-SAM's 2-D robot constraint (off)
   rotation_tollerance: 1000           # rad (off)
 

@@ -149,6 +149,7 @@ void readAll(const config_keys::KeyReader& r, Config& c, std::vector<std::string
   r.positive("z_tollerance", c.mapping.z_tolerance);
   r.positive("rotation_tollerance", c.mapping.rotation_tolerance);
   r.positiveInt("slidingWindowSize", c.mapping.window_size);
+  r.flag("estimateGravityTilt", c.mapping.estimate_gravity);
 
   r.flag("loopClosureEnableFlag", c.loop.enable);
   r.flag("scanContextEnableFlag", c.loop.scan_context);

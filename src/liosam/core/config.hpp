@@ -83,6 +83,7 @@ struct MappingConfig {
   double z_tolerance = 1000.0;
   double rotation_tolerance = 1000.0;
   int window_size = 10;           // states in the tightly-coupled sliding window
+  bool estimate_gravity = false;  // gravity's tilt estimated in the window (odometry/sliding_window.hpp)
 };
 
 struct LoopConfig {

@@ -119,13 +119,15 @@ TEST(MarginalPrior, JacobianMatchesNumeric) {
   poseToArray(randomPose(rng), pose);
   double sb0[9] = {1, 2, 3, 0.1, 0.2, 0.3, 0.01, 0.02, 0.03};
   double sb[9] = {1.5, 2, 2, 0.1, 0.25, 0.3, 0.0, 0.02, 0.05};
+  double tilt[2] = {0.01, -0.02};
   MarginalPrior prior;
   std::copy(pose0, pose0 + 7, prior.pose0);
   std::copy(sb0, sb0 + 9, prior.speed_bias0);
-  prior.S = Matrix15d::Random();
-  prior.e = Vector15d::Random();
+  prior.tilt0[0] = -0.005;
+  prior.S = Matrix17d::Random();
+  prior.e = Vector17d::Random();
   MarginalPriorFactor factor(prior);
-  expectJacobianMatchesNumeric(factor, {pose, sb}, {true, false});
+  expectJacobianMatchesNumeric(factor, {pose, sb, tilt}, {true, false, false});
 }
 
 /// A linear unary factor on a speed_bias block: r = A x - y.
@@ -160,18 +162,21 @@ class LinearFactor final : public ceres::CostFunction {
 
 TEST(Marginalization, LinearChainKeepsTheExactMarginal) {
   // Two states whose pose blocks are pinned by strong priors and whose speed_bias blocks are
-  // linked by linear factors: after marginalizing state 0 the prior on state 1, alone with
-  // the remaining factor, must give the same state-1 solution as the full problem.
+  // linked, with the shared tilt block, by linear factors: after marginalizing state 0 the
+  // prior on state 1 and the tilt, alone with the remaining factor, must give the same
+  // state-1 and tilt solution as the full problem.
   std::mt19937_64 rng(11);
   double pose0[7], pose1[7];
   poseToArray(randomPose(rng), pose0);
   poseToArray(randomPose(rng), pose1);
   const Matrix15d tight = Matrix15d::Identity() * 1e-6;
-  const MarginalPrior p0 = gaussianPrior(pose0, std::vector<double>(9, 0.0).data(), tight);
+  const double zero_tilt[2] = {0.0, 0.0};
+  const MarginalPrior p0 =
+      gaussianPrior(pose0, std::vector<double>(9, 0.0).data(), zero_tilt, tight, 0.5);
   MarginalPriorFactor prior0(p0);
-  RowMatrix A01 = RowMatrix::Random(12, 18);
+  RowMatrix A01 = RowMatrix::Random(12, 20);
   Eigen::VectorXd y01 = Eigen::VectorXd::Random(12);
-  LinearFactor link(A01, y01, {9, 9});
+  LinearFactor link(A01, y01, {9, 9, 2});
   RowMatrix A1 = RowMatrix::Random(6, 9);
   Eigen::VectorXd y1 = Eigen::VectorXd::Random(6);
   LinearFactor unary1(A1, y1, {9});
@@ -190,30 +195,33 @@ TEST(Marginalization, LinearChainKeepsTheExactMarginal) {
   po.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   imu::PoseManifold manifold;
 
-  double sb0[9] = {0}, sb1[9] = {0};
+  double sb0[9] = {0}, sb1[9] = {0}, tilt[2] = {0, 0};
   ceres::Problem full(po);
   full.AddParameterBlock(pose0, 7, &manifold);
   full.AddParameterBlock(pose1, 7, &manifold);
-  full.AddResidualBlock(&prior0, nullptr, pose0, sb0);
-  full.AddResidualBlock(&link, nullptr, sb0, sb1);
+  full.AddResidualBlock(&prior0, nullptr, pose0, sb0, tilt);
+  full.AddResidualBlock(&link, nullptr, sb0, sb1, tilt);
   full.AddResidualBlock(&unary1, nullptr, sb1);
   full.SetParameterBlockConstant(pose1);
   solve(full);
-  const Eigen::Map<Eigen::Matrix<double, 9, 1>> expected(sb1);
-  const Eigen::Matrix<double, 9, 1> full_solution = expected;
+  Eigen::Matrix<double, 11, 1> full_solution;
+  full_solution << Eigen::Map<Eigen::Matrix<double, 9, 1>>(sb1), tilt[0], tilt[1];
 
-  // Marginalize at a different linearization point (the problem is linear in sb).
+  // Marginalize at a different linearization point (the problem is linear in sb and tilt).
   double m_sb0[9] = {0.3, -0.2, 0.1, 0, 0, 0, 0, 0, 0}, m_sb1[9] = {0.5, 0.5, 0.5, 0, 0, 0, 0, 0, 0};
-  const MarginalPrior p1 =
-      marginalize({{&prior0, {pose0, m_sb0}}, {&link, {m_sb0, m_sb1}}}, pose0, m_sb0, pose1, m_sb1);
+  double m_tilt[2] = {0.1, -0.1};
+  const MarginalPrior p1 = marginalize(
+      {{&prior0, {pose0, m_sb0, m_tilt}}, {&link, {m_sb0, m_sb1, m_tilt}}}, pose0, m_sb0, pose1,
+      m_sb1, m_tilt);
   MarginalPriorFactor prior1(p1);
   ceres::Problem reduced(po);
   reduced.AddParameterBlock(pose1, 7, &manifold);
-  reduced.AddResidualBlock(&prior1, nullptr, pose1, m_sb1);
+  reduced.AddResidualBlock(&prior1, nullptr, pose1, m_sb1, m_tilt);
   reduced.AddResidualBlock(&unary1, nullptr, m_sb1);
   reduced.SetParameterBlockConstant(pose1);
   solve(reduced);
-  const Eigen::Map<Eigen::Matrix<double, 9, 1>> got(m_sb1);
+  Eigen::Matrix<double, 11, 1> got;
+  got << Eigen::Map<Eigen::Matrix<double, 9, 1>>(m_sb1), m_tilt[0], m_tilt[1];
   EXPECT_LT((got - full_solution).norm(), 1e-6 * std::max(1.0, full_solution.norm()))
       << got.transpose() << "\n" << full_solution.transpose();
 }

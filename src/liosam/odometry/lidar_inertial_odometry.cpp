@@ -79,6 +79,13 @@ constexpr double kImuBeforeFirstScan = 1.0;
 /// beyond the local map's reach of a VLP-16 scan, well past any keyframe spacing.
 constexpr double kReseedDistance = 10.0;
 
+WindowParams windowParamsFrom(const MappingConfig& mapping) {
+  WindowParams params;
+  params.size = mapping.window_size;
+  params.estimate_tilt = mapping.estimate_gravity;
+  return params;
+}
+
 Matrix15d restartCovariance() {
   Vector15d sigma;
   sigma << Vec3::Constant(0.1), Vec3::Constant(0.05), Vec3::Constant(2.0), Vec3::Constant(0.1),
@@ -90,10 +97,10 @@ Matrix15d restartCovariance() {
 
 LidarInertialOdometry::LidarInertialOdometry(const Config& config)
     : config_(config),
-      gravity_(imu::gravityVector(config.imu.gravity)),
       noise_(imu::noiseFromConfig(config.imu)),
       imu_(config.imu),
-      window_(WindowParams{config.mapping.window_size, 10}, gravity_, config.extrinsic.T_imu_lidar),
+      window_(windowParamsFrom(config.mapping), imu::gravityVector(config.imu.gravity),
+              config.extrinsic.T_imu_lidar),
       local_map_(registration::localMapParamsFrom(config)),
       sub_keyframes_(registration::subKeyframeParamsFrom(config)),
       matcher_(registration::matcherParamsFrom(config)) {
@@ -142,10 +149,10 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const frontend::Prep
   const imu::InitialState init =
       imu::initializeState(imu_, scan.stamp, config_.imu, config_.extrinsic, options);
   const imu::NavState& x0 = init.state;
-  const Trajectory poses = imu::posesBetween(x0, imu_, scan.stamp, scan_end, gravity_);
+  const Trajectory poses = imu::posesBetween(x0, imu_, scan.stamp, scan_end, window_.gravity());
   const frontend::FrontEndResult fe =
       frontend::completeScan(scan, poses, config_.extrinsic.T_imu_lidar, config_, std::nullopt);
-  const imu::NavState x_end = imu::propagate(x0, imu_, std::max(fe.scan_end_time, x0.t), gravity_);
+  const imu::NavState x_end = imu::propagate(x0, imu_, std::max(fe.scan_end_time, x0.t), window_.gravity());
   Matrix15d covariance = Matrix15d::Zero();
   covariance.topLeftCorner<6, 6>() = init.pose_covariance;
   covariance.bottomRightCorner<9, 9>() = init.speed_bias_covariance;
@@ -190,7 +197,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
   const bool previous_across_gap = std::exchange(last_scan_across_gap_, across_gap);
   const Trajectory poses =
       across_gap ? Trajectory{}
-                 : imu::posesBetween(prev, imu_, deskew_from, std::max(scan_end, deskew_from), gravity_);
+                 : imu::posesBetween(prev, imu_, deskew_from, std::max(scan_end, deskew_from), window_.gravity());
   std::optional<frontend::ConstantVelocity> fallback;
   if (previous_lidar_pose_ && last_lidar_pose_)
     fallback = frontend::constantVelocityFromPoses(*previous_lidar_pose_, *last_lidar_pose_);
@@ -207,7 +214,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
   }
   const imu::NavState predicted = across_gap
                                       ? constantVelocityPrediction(prev, fallback, t_end)
-                                      : preintegration->predict(prev, gravity_);
+                                      : preintegration->predict(prev, window_.gravity());
 
   // 2. Scan-to-map registration from the IMU prediction.
   t0 = Clock::now();

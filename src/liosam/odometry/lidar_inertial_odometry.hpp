@@ -119,7 +119,6 @@ class LidarInertialOdometry {
   void updateLocalMap();
 
   Config config_;
-  Vec3 gravity_;
   imu::ImuNoise noise_;
   imu::ImuBuffer imu_;
   SlidingWindow window_;

@@ -51,18 +51,19 @@ TEST(OdometrySim, LidarOutageAtSpeedRestartsTheMapAndRegistersAgain) {
 }
 
 // Biases after 30 s of a handheld walk (start still, then sharp turns), against the
-// simulator's own bias random walks. The gyro bias is the target (0.002 rad/s). Of
-// the accelerometer bias only the component along gravity at the still start is checked:
-// the two across it are indistinguishable from tilt while still, and the estimator has no
-// way yet to move the map's tilt once turns make them observable (their error stays near
-// the simulator's initial bias across gravity). Measured: gyro 0.00024 rad/s,
-// accelerometer along gravity 0.0004 m/s^2, in total 0.052 m/s^2 (the target is
-// 0.05). Cost: ~16 s.
+// simulator's own bias random walks: the targets, gyro within 0.002 rad/s and
+// accelerometer within 0.05 m/s^2. The accelerometer bias across gravity is indistinguishable
+// from tilt while still; with gravity's tilt fixed the estimator cannot separate them once
+// turns make them observable, and its error stays near the simulator's initial bias across
+// gravity (0.064 m/s^2; measured 0.052 after 30 s), hence the run with estimateGravityTilt.
+// Measured: gyro 0.00027-0.00029 rad/s, accelerometer 0.0038-0.0061 m/s^2 in total and
+// 0.0002-0.0004 along gravity at the still start. Cost: ~10 s.
 TEST(OdometrySim, WalkBiasesAfter30Seconds) {
   sim::ScenarioOptions options;
   options.name = "walking";
   options.duration = 32.0;
-  const test::SimRun run = test::runScenario(options);
+  const test::SimRun run =
+      test::runScenario(options, {}, [](Config& c) { c.mapping.estimate_gravity = true; });
   ASSERT_FALSE(run.scans.empty());
   const test::SimRunScan& first = run.scans.front();
   const Vec3 up_body = first.truth.linear().transpose() * Vec3::UnitZ();
@@ -71,6 +72,7 @@ TEST(OdometrySim, WalkBiasesAfter30Seconds) {
     if (s.result.state.t - first.result.state.t < 30.0) continue;
     const imu::ImuBias& b = s.result.state.bias;
     EXPECT_LT((b.gyr - s.true_bias.gyr).norm(), 0.002) << "t=" << s.result.state.t;
+    EXPECT_LT((b.acc - s.true_bias.acc).norm(), 0.02) << "t=" << s.result.state.t;
     EXPECT_LT(std::abs((b.acc - s.true_bias.acc).dot(up_body)), 0.005) << "t=" << s.result.state.t;
     ++checked;
   }

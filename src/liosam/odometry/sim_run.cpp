@@ -18,11 +18,13 @@ double SimRun::maxPositionError() const {
   return worst;
 }
 
-SimRun runScenario(const sim::ScenarioOptions& options, const std::function<bool(double)>& drop_scan) {
+SimRun runScenario(const sim::ScenarioOptions& options, const std::function<bool(double)>& drop_scan,
+                   const std::function<void(Config&)>& configure) {
   SimRun run;
   run.scenario = sim::makeScenario(options);
   const sim::Scenario& sc = run.scenario;
   run.config = parseConfig(sim::paramsYaml(sc), "simulated " + options.name);
+  if (configure) configure(run.config);
   LidarInertialOdometry lio(run.config);
   sim::ImuSimulator imu(sc.trajectory, sc.imu, sc.start_time, options.seed);
   // The bias the simulator used for the sample at each IMU time (for the truth at a scan).

@@ -28,7 +28,9 @@ struct SimRun {
 
 /// Runs the scenario's IMU samples and scans through a fresh odometry, in stamp order;
 /// scans for which `drop_scan(seconds since the start)` is true are not recorded (outages).
+/// `configure` may change the scenario's config first.
 SimRun runScenario(const sim::ScenarioOptions& options,
-                   const std::function<bool(double)>& drop_scan = {});
+                   const std::function<bool(double)>& drop_scan = {},
+                   const std::function<void(Config&)>& configure = {});
 
 }  // namespace liosam::odometry::test

@@ -28,7 +28,8 @@ void SlidingWindow::reset(const imu::NavState& x0, const Matrix15d& prior_covari
   imu::toArrays(x0, node.pose, node.speed_bias);
   if (lidar)
     node.lidar_factor = std::make_unique<LidarPoseFactor>(lidar->T_world_lidar, lidar->information, T_imu_lidar_);
-  prior_factor_ = std::make_unique<MarginalPriorFactor>(gaussianPrior(node.pose, node.speed_bias, prior_covariance));
+  prior_factor_ = std::make_unique<MarginalPriorFactor>(
+      gaussianPrior(node.pose, node.speed_bias, tilt_, prior_covariance, params_.tilt_sigma));
 }
 
 void SlidingWindow::add(const imu::NavState& predicted,
@@ -37,7 +38,7 @@ void SlidingWindow::add(const imu::NavState& predicted,
   Node& node = nodes_.emplace_back();
   node.t = predicted.t;
   imu::toArrays(predicted, node.pose, node.speed_bias);
-  node.imu_factor = std::make_unique<imu::ImuFactor>(preintegration, gravity_);
+  node.imu_factor = std::make_unique<imu::ImuTiltFactor>(preintegration, gravity_);
   node.preintegration = std::move(preintegration);
   if (lidar)
     node.lidar_factor = std::make_unique<LidarPoseFactor>(lidar->T_world_lidar, lidar->information, T_imu_lidar_);
@@ -50,16 +51,18 @@ SolveReport SlidingWindow::solve() {
   problem_options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
   imu::PoseManifold manifold;
+  problem.AddParameterBlock(tilt_, 2);
+  if (!params_.estimate_tilt) problem.SetParameterBlockConstant(tilt_);
   for (std::size_t k = 0; k < nodes_.size(); ++k) {
     Node& n = nodes_[k];
     problem.AddParameterBlock(n.pose, 7, &manifold);
     problem.AddParameterBlock(n.speed_bias, 9);
-    if (k == 0) problem.AddResidualBlock(prior_factor_.get(), nullptr, n.pose, n.speed_bias);
+    if (k == 0) problem.AddResidualBlock(prior_factor_.get(), nullptr, n.pose, n.speed_bias, tilt_);
     if (n.lidar_factor) problem.AddResidualBlock(n.lidar_factor.get(), nullptr, n.pose);
     if (k > 0) {
       Node& prev = nodes_[k - 1];
       problem.AddResidualBlock(n.imu_factor.get(), nullptr, prev.pose, prev.speed_bias, n.pose,
-                               n.speed_bias);
+                               n.speed_bias, tilt_);
     }
   }
   ceres::Solver::Options options;
@@ -94,11 +97,12 @@ void SlidingWindow::marginalizeOldest() {
   Node& old = nodes_[0];
   Node& next = nodes_[1];
   std::vector<AttachedFactor> attached;
-  attached.push_back({prior_factor_.get(), {old.pose, old.speed_bias}});
+  attached.push_back({prior_factor_.get(), {old.pose, old.speed_bias, tilt_}});
   if (old.lidar_factor) attached.push_back({old.lidar_factor.get(), {old.pose}});
-  attached.push_back({next.imu_factor.get(), {old.pose, old.speed_bias, next.pose, next.speed_bias}});
+  attached.push_back(
+      {next.imu_factor.get(), {old.pose, old.speed_bias, next.pose, next.speed_bias, tilt_}});
   prior_factor_ = std::make_unique<MarginalPriorFactor>(
-      marginalize(attached, old.pose, old.speed_bias, next.pose, next.speed_bias));
+      marginalize(attached, old.pose, old.speed_bias, next.pose, next.speed_bias, tilt_));
   next.imu_factor.reset();
   next.preintegration.reset();
   nodes_.pop_front();
