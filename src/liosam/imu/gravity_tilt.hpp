@@ -11,7 +11,6 @@
 
 namespace liosam::imu {
 
-using Vec2 = Eigen::Vector2d;
 using Mat32 = Eigen::Matrix<double, 3, 2>;
 
 /// g(tilt) above; `jacobian` (optional) receives d g / d tilt.

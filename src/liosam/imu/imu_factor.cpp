@@ -32,31 +32,9 @@ Residual evaluate(const Preintegration& pre, const Quat& qi, const Vec3& pi, con
   return out;
 }
 
-}  // namespace
-
-Vec15 imuResidual(const Preintegration& pre, const NavState& i, const NavState& j,
-                  const Vec3& gravity) {
-  return evaluate(pre, i.q.normalized(), i.p, i.v, i.bias, j.q.normalized(), j.p, j.v, j.bias,
-                  gravity)
-      .r;
-}
-
-ImuFactor::ImuFactor(std::shared_ptr<const Preintegration> preintegration, const Vec3& gravity)
-    : preintegration_(std::move(preintegration)), gravity_(gravity) {
-  if (!preintegration_ || !(preintegration_->dt() > 0.0)) {
-    const double t0 = preintegration_ ? preintegration_->t0() : 0.0;
-    const double t1 = preintegration_ ? preintegration_->t1() : 0.0;
-    throw std::invalid_argument(
-        fmt::format("IMU factor [{:.6f}, {:.6f}]: empty preintegration window", t0, t1));
-  }
-}
-
-namespace {
-
-/// The whitened residual and the Jacobians of the four state blocks, for gravity g; the raw
-/// Jacobian rows of r_v and r_p with respect to g go to *dr_dg when given.
+/// The whitened residual and the Jacobians of the four state blocks, for gravity g.
 void evaluateFactor(const Preintegration& pre, double const* const* parameters, const Vec3& g,
-                    double* residuals, double** jacobians, Eigen::Matrix<double, 6, 3>* dr_dg) {
+                    double* residuals, double** jacobians) {
   const NavState si = fromArrays(pre.t0(), parameters[0], parameters[1]);
   const NavState sj = fromArrays(pre.t1(), parameters[2], parameters[3]);
   const Residual res =
@@ -64,15 +42,11 @@ void evaluateFactor(const Preintegration& pre, double const* const* parameters, 
   const Mat15& S = pre.sqrtInformation();
   Eigen::Map<Vec15> residual(residuals);
   residual = S * res.r;
-  const double T = pre.dt();
-  const Mat3 RiT = si.q.toRotationMatrix().transpose();
-  if (dr_dg != nullptr) {
-    dr_dg->topRows<3>() = -T * RiT;
-    dr_dg->bottomRows<3>() = -0.5 * T * T * RiT;
-  }
   if (!jacobians) return;
 
-  const Mat3 Ri = RiT.transpose();
+  const double T = pre.dt();
+  const Mat3 Ri = si.q.toRotationMatrix();
+  const Mat3 RiT = Ri.transpose();
   const Mat3 Rj = sj.q.toRotationMatrix();
   const Vec3 r_R = res.r.segment<3>(0);
   const Mat3 Jr_inv = so3::rightJacobianInverse(r_R);
@@ -120,25 +94,48 @@ void evaluateFactor(const Preintegration& pre, double const* const* parameters, 
 
 }  // namespace
 
+Vec15 imuResidual(const Preintegration& pre, const NavState& i, const NavState& j,
+                  const Vec3& gravity) {
+  return evaluate(pre, i.q.normalized(), i.p, i.v, i.bias, j.q.normalized(), j.p, j.v, j.bias,
+                  gravity)
+      .r;
+}
+
+ImuFactor::ImuFactor(std::shared_ptr<const Preintegration> preintegration, const Vec3& gravity)
+    : preintegration_(std::move(preintegration)), gravity_(gravity) {
+  if (!preintegration_ || !(preintegration_->dt() > 0.0)) {
+    const double t0 = preintegration_ ? preintegration_->t0() : 0.0;
+    const double t1 = preintegration_ ? preintegration_->t1() : 0.0;
+    throw std::invalid_argument(
+        fmt::format("IMU factor [{:.6f}, {:.6f}]: empty preintegration window", t0, t1));
+  }
+}
+
 bool ImuFactor::Evaluate(double const* const* parameters, double* residuals,
                          double** jacobians) const {
-  evaluateFactor(*preintegration_, parameters, gravity_, residuals, jacobians, nullptr);
+  evaluateFactor(*preintegration_, parameters, gravity_, residuals, jacobians);
   return true;
 }
 
 ImuTiltFactor::ImuTiltFactor(std::shared_ptr<const Preintegration> preintegration, const Vec3& g0)
-    : factor_(std::move(preintegration), g0), g0_(g0) {}
+    : factor_(std::move(preintegration), g0) {}
 
 bool ImuTiltFactor::Evaluate(double const* const* parameters, double* residuals,
                              double** jacobians) const {
-  Mat32 dg_dtilt;
-  const Vec3 g = gravityFromTilt(parameters[4], g0_, &dg_dtilt);
-  Eigen::Matrix<double, 6, 3> dr_dg;
   const Preintegration& pre = factor_.preintegration();
-  evaluateFactor(pre, parameters, g, residuals, jacobians, &dr_dg);
-  if (jacobians && jacobians[4]) {
+  const bool tilt_jacobian = jacobians && jacobians[4];
+  Mat32 dg_dtilt;
+  const Vec3 g = gravityFromTilt(parameters[4], factor_.gravity(), tilt_jacobian ? &dg_dtilt : nullptr);
+  evaluateFactor(pre, parameters, g, residuals, jacobians);
+  if (tilt_jacobian) {
+    // r_v and r_p hold -g T and -g T^2 / 2 rotated by R_i^T.
+    const double T = pre.dt();
+    const Mat3 RiT = fromArrays(pre.t0(), parameters[0], parameters[1]).q.toRotationMatrix().transpose();
+    Eigen::Matrix<double, 6, 3> dr_dg;
+    dr_dg.topRows<3>() = -T * RiT;
+    dr_dg.bottomRows<3>() = -0.5 * T * T * RiT;
     Eigen::Map<Eigen::Matrix<double, 15, 2, Eigen::RowMajor>> out(jacobians[4]);
-    out = pre.sqrtInformation().middleCols<6>(3) * (dr_dg * dg_dtilt);  // rows r_v, r_p
+    out = pre.sqrtInformation().middleCols<6>(3) * (dr_dg * dg_dtilt);
   }
   return true;
 }

@@ -36,6 +36,7 @@ class ImuFactor final : public ceres::SizedCostFunction<15, 7, 9, 7, 9> {
                 double** jacobians) const override;
 
   const Preintegration& preintegration() const { return *preintegration_; }
+  const Vec3& gravity() const { return gravity_; }
 
  private:
   std::shared_ptr<const Preintegration> preintegration_;
@@ -54,8 +55,7 @@ class ImuTiltFactor final : public ceres::SizedCostFunction<15, 7, 9, 7, 9, 2> {
   const Preintegration& preintegration() const { return factor_.preintegration(); }
 
  private:
-  ImuFactor factor_;  // holds (and checked) the preintegration
-  Vec3 g0_;
+  ImuFactor factor_;  // the factor at g0: holds (and checked) the preintegration and g0
 };
 
 }  // namespace liosam::imu

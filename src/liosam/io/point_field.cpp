@@ -1,7 +1,5 @@
 #include "liosam/io/point_field.hpp"
 
-#include <algorithm>
-
 namespace liosam::io {
 using sensor_msgs::PointField;
 
