@@ -36,6 +36,12 @@ expect_error "imu_raw" "$liosam" run --bag "$tmp/sim/walking.bag" --config "$tmp
 "$liosam" run --bag "$tmp/sim/walking.bag" --list-topics > "$tmp/topics.txt" 2>&1
 grep -q "sensor_msgs/PointCloud2" "$tmp/topics.txt" || { echo "FAIL: --list-topics"; cat "$tmp/topics.txt"; failures=$((failures + 1)); }
 
+# Noise-free sensors: the same recording but exact, so a different bag with the same truth.
+"$liosam" simulate --scenario walking --duration 1 --noise-free --out "$tmp/sim_exact" >/dev/null 2>&1 || { echo "FAIL: simulate --noise-free"; failures=$((failures + 1)); }
+if cmp -s "$tmp/sim/walking.bag" "$tmp/sim_exact/walking.bag" || ! cmp -s "$tmp/sim/groundtruth.tum" "$tmp/sim_exact/groundtruth.tum"; then
+  echo "FAIL: simulate --noise-free should change the bag and keep the truth"; failures=$((failures + 1))
+fi
+
 # Truncated bag.
 head -c 100000 "$tmp/sim/walking.bag" > "$tmp/cut.bag"
 expect_error "cut.bag" "$liosam" run --bag "$tmp/cut.bag" --config "$tmp/sim/params.yaml" --out "$tmp/o6"

@@ -27,6 +27,8 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_flag("--no-ring-time", options->omit_ring_time, "clouds without ring and time fields");
   cmd->add_flag("--moving-start", options->moving_start, "no initial standstill");
   cmd->add_option("--standstill", options->standstill, "seconds standing still before the motion (default: the scenario's ~2.5 s)");
+  cmd->add_flag("--noise-free", options->noise_free,
+                "exact lidar and IMU: no range noise, IMU noise, biases or stamp jitter (GPS keeps its noise; params.yaml the nominal densities)");
   cmd->add_flag("--open-field", options->open_field, "nothing but the terrain (no buildings, walls, poles, trees, cars)");
   cmd->callback([options, out] {
     guarded([&] {
