@@ -29,5 +29,5 @@ liosam_benchmark(registration_benchmark
 
 # Registration bias against a map at the true poses, on a simulated scenario (see the file).
 liosam_benchmark(registration_bias_benchmark
-  SOURCES registration_bias_benchmark.cpp ../frontend/sim_feature_truth.cpp
-  DEPS liosam_registration liosam_frontend liosam_sim CLI11::CLI11)
+  SOURCES registration_bias_benchmark.cpp bias_benchmark_support.cpp ../frontend/sim_feature_truth.cpp
+  DEPS liosam_registration liosam_frontend liosam_imu liosam_sim CLI11::CLI11)

@@ -1,29 +1,45 @@
 // How far scan-to-map registration lands from the truth when everything else is exact, on
 // a simulated scenario, and how the first step from the truth splits over the matched points.
 //
-//   registration_bias_benchmark [--scenario park] [--duration 60] [--keyframes 25]
-//       [--noise-free] [--edge-leaf M] [--plane-leaf M] [--scan-plane-leaf M]
+//   registration_bias_benchmark [--scenario park] [--from 0] [--duration 60] [--keyframes 25]
+//       [--chain] [--imu-deskew [--noisy-imu]] [--noise-free] [--drop-edges-on SITE]
+//       [--drop-planes-on SITE] [--edge-leaf M] [--plane-leaf M] [--scan-plane-leaf M]
+//       [--trace FILE]
 //
 // Each scan is de-skewed with the true trajectory and registered, from its true pose, to a
 // local map of earlier keyframes' features placed at their true poses (a keyframe per metre,
 // the newest `--keyframes` kept, as the odometry's sub-keyframes). Unbiased registration
 // would stay at the truth on average. The first table gives the mean offset along the
-// direction of travel, across it and up; a steady offset along the travel is a scale error
-// of the odometry. The second splits the Gauss-Newton step taken at the truth by what each
-// matched point lies on (sim_feature_truth.hpp) and whether it is ahead of the sensor or
-// behind it, with the mean residual toward the sensor (positive: the scan's point is nearer
-// the sensor than the map's line or plane). The split is of that one step, not a cause: on
-// the park the trunks take most of it, yet removing their features leaves the offset
-// (-15 -> -16 mm, 60 s), the others' steps growing in their place.
+// direction of travel, across it and up, and the heading offset; a steady offset along the
+// travel is a scale error of the odometry. The second splits the Gauss-Newton step taken at
+// the truth by what each matched point lies on (sim_feature_truth.hpp) and whether it is
+// ahead of the sensor or behind it, with the mean residual toward the sensor (positive: the
+// scan's point is nearer the sensor than the map's line or plane). The split is of that one
+// step, not a cause: on the park the trunks take most of it, yet removing their features
+// leaves the offset (-15 -> -16 mm, 60 s), the others' steps growing in their place.
+//
+// --chain: once the map holds `--keyframes` keyframes at their true poses, the next ones are
+// placed at the registered poses instead, each scan starting from the last registered pose
+// moved by the true motion: a lidar-only odometry with exact de-skew and exact prediction.
+// It then also prints the rms change of the heading error from scan to scan and how far the
+// chain drifted, to tell registration's own drift from the estimator's. --imu-deskew
+// de-skews with IMU samples (exact, or with the IMU's white noise) integrated from the true
+// state, as the odometry does. --drop-*-on removes the scan's features on one kind of
+// surface (ground, building, wall, car, pole, trunk, foliage) before registration and map.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <deque>
+#include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 
 #include <CLI/CLI.hpp>
 
 #include "liosam/frontend/front_end.hpp"
+#include "liosam/registration/bias_benchmark_support.hpp"
 #include "liosam/frontend/sim_feature_truth.hpp"
 #include "liosam/registration/local_map.hpp"
 #include "liosam/registration/residuals.hpp"
@@ -35,6 +51,7 @@
 namespace {
 
 using namespace liosam;
+using namespace liosam::registration::bench;
 using frontend::test::Site;
 
 /// One row of the attribution: feature kind, site, behind the sensor.
@@ -46,14 +63,6 @@ struct GroupSums {
   double residual_to_sensor = 0.0;  // m, summed over matches
 };
 
-struct TravelFrame {
-  Vec3 along, across, up;
-  explicit TravelFrame(const Vec3& velocity)
-      : along(velocity.normalized()),
-        across(Vec3::UnitZ().cross(along).normalized()),
-        up(along.cross(across)) {}
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,15 +71,40 @@ int main(int argc, char** argv) {
   options.name = "park";
   options.duration = 60.0;
   int keyframes = 25;
+  double from = 0.0;
+  bool chain = false, imu_deskew = false, noisy_imu = false;
+  std::string drop_edges, drop_planes, trace_file;
   double edge_leaf = 0.0, plane_leaf = 0.0, scan_plane_leaf = 0.0;
   app.add_option("--scenario", options.name, "simulator scenario");
-  app.add_option("--duration", options.duration, "seconds simulated");
+  app.add_option("--from", from, "seconds of the recording before the map starts")->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", options.duration, "seconds simulated (0: the whole scenario)");
   app.add_option("--keyframes", keyframes, "keyframes in the local map")->check(CLI::PositiveNumber);
+  app.add_flag("--chain", chain, "keyframes at the registered poses (lidar-only odometry)");
+  app.add_flag("--imu-deskew", imu_deskew, "de-skew with IMU samples integrated from the true state");
+  app.add_flag("--noisy-imu", noisy_imu, "with --imu-deskew: the IMU's white noise");
   app.add_flag("--noise-free", options.noise_free, "exact ranges");
+  app.add_option("--drop-edges-on", drop_edges, "remove the scan's edges on this surface");
+  app.add_option("--drop-planes-on", drop_planes, "remove the scan's planar points on this surface");
   app.add_option("--edge-leaf", edge_leaf, "map edge leaf, m (default: the scenario's config)");
   app.add_option("--plane-leaf", plane_leaf, "map plane leaf, m");
   app.add_option("--scan-plane-leaf", scan_plane_leaf, "scan plane downsampling leaf, m");
+  app.add_option("--trace", trace_file, "per registered scan: t, offsets (mm), heading error (mrad), matches, iterations");
   CLI11_PARSE(app, argc, argv);
+  const std::optional<Site> edge_site = drop_edges.empty() ? std::nullopt : siteNamed(drop_edges);
+  const std::optional<Site> plane_site = drop_planes.empty() ? std::nullopt : siteNamed(drop_planes);
+  if ((!drop_edges.empty() && !edge_site) || (!drop_planes.empty() && !plane_site)) {
+    std::fprintf(stderr, "unknown surface (ground, building, wall, car, pole, trunk, foliage)\n");
+    return 2;
+  }
+  std::ofstream trace;
+  if (!trace_file.empty()) {
+    trace.open(trace_file);
+    if (!trace) {
+      std::fprintf(stderr, "cannot write %s\n", trace_file.c_str());
+      return 2;
+    }
+    trace << "# t along_mm across_mm up_mm heading_mrad edges_matched planes_matched iterations edges\n";
+  }
 
   const sim::Scenario sc = sim::makeScenario(options);
   Config config = parseConfig(sim::paramsYaml(sc), "simulated " + options.name);
@@ -84,25 +118,39 @@ int main(int argc, char** argv) {
   sim::ScanOptions scan_options;
   scan_options.noise = !options.noise_free;
   scan_options.seed = options.seed;
+  DeskewSource deskew(sc, imu_deskew, noisy_imu, from, options.seed);
 
   std::deque<int> in_map;
   int next_id = 0;
   Vec3 last_keyframe = Vec3::Constant(1e300);
   Vec3 offset_sum = Vec3::Zero(), offset_squares = Vec3::Zero();
+  double heading_sum = 0.0, heading_squares = 0.0;
   int registered = 0;
+  // --chain: the registered pose * the true pose^-1 (a world-frame error), its position
+  // part, the heading error's scan-to-scan changes, and the path.
+  Pose chain_error = Pose::Identity();
+  Vec3 chain_offset = Vec3::Zero();
+  std::optional<double> last_heading_error;
+  double heading_change_squares = 0.0, path = 0.0;
+  int heading_changes = 0;
+  std::optional<Vec3> last_sensor;
   std::map<Group, GroupSums> groups;
   const double period = sc.lidar.period();
   const int scans = static_cast<int>((sc.end_time - sc.start_time) / period) - 1;
-  for (int k = 1; k < scans; ++k) {
+  for (int k = std::max(1, static_cast<int>(from / period)); k < scans; ++k) {
     const double t = sc.start_time + k * period;
     const LidarScan scan = sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, t, k, scan_options);
-    Trajectory true_imu;
-    for (double s = t - 0.02; s <= t + period + 0.02; s += 0.005)
-      true_imu.push_back({s, sc.trajectory.pose(s)});
-    const frontend::FrontEndResult fe = frontend::processScan(scan, true_imu, sc.T_imu_lidar, config, std::nullopt);
-    const Pose T_wl = sc.trajectory.pose(fe.scan_end_time) * sc.T_imu_lidar;
+    frontend::FrontEndResult fe = frontend::processScan(scan, deskew.poses(t - 0.02, t + period + 0.02),
+                                                        sc.T_imu_lidar, config, std::nullopt);
+    const Pose T_true = sc.trajectory.pose(fe.scan_end_time) * sc.T_imu_lidar;
+    if (edge_site) dropSite(fe.features.edges, *edge_site, T_true, truth);
+    if (plane_site) dropSite(fe.features.planes, *plane_site, T_true, truth);
+    if (last_sensor) path += (T_true.translation() - *last_sensor).norm();
+    last_sensor = T_true.translation();
+    const Pose T_wl = chain_error * T_true;  // where registration starts: the truth unless --chain
     const Vec3 sensor = T_wl.translation();
     const Vec3 velocity = sc.trajectory.velocity(fe.scan_end_time);
+    Pose T_keyframe = T_wl;
     if (velocity.norm() > 0.5 && !in_map.empty()) {
       const TravelFrame frame(velocity);
       const auto reg = registration::registerScan(map, fe.features.edges, fe.features.planes, T_wl, matcher);
@@ -110,8 +158,28 @@ int main(int argc, char** argv) {
       const Vec3 offset(d.dot(frame.along), d.dot(frame.across), d.dot(frame.up));
       offset_sum += offset;
       offset_squares += offset.cwiseProduct(offset);
+      const double heading = headingOf(reg.T_world_lidar.linear(), T_wl.linear());
+      heading_sum += heading;
+      heading_squares += heading * heading;
       ++registered;
-      // The first Gauss-Newton step at the truth, point by point.
+      if (chain && static_cast<int>(in_map.size()) >= keyframes) {
+        chain_error = reg.T_world_lidar * T_true.inverse();
+        chain_offset = reg.T_world_lidar.translation() - T_true.translation();
+        T_keyframe = reg.T_world_lidar;
+        const double heading_error = headingOf(reg.T_world_lidar.linear(), T_true.linear());
+        if (last_heading_error) {
+          heading_change_squares += std::pow(heading_error - *last_heading_error, 2);
+          ++heading_changes;
+        }
+        last_heading_error = heading_error;
+      }
+      if (trace) {
+        const double heading_error = headingOf(reg.T_world_lidar.linear(), T_true.linear());
+        trace << fe.scan_end_time - sc.start_time << ' ' << 1e3 * offset.x() << ' ' << 1e3 * offset.y() << ' '
+              << 1e3 * offset.z() << ' ' << 1e3 * heading_error << ' ' << reg.edge_correspondences << ' '
+              << reg.plane_correspondences << ' ' << reg.iterations << ' ' << fe.features.edges.size() << '\n';
+      }
+      // The first Gauss-Newton step at the start pose, point by point.
       registration::Associator associator(map, fe.features.edges, fe.features.planes, matcher.association);
       const registration::Correspondences c = associator.associate(T_wl);
       const auto ne = registration::buildNormalEquations(c, T_wl, false);
@@ -139,8 +207,8 @@ int main(int argc, char** argv) {
       }
     }
     if ((sensor - last_keyframe).norm() >= config.mapping.keyframe_dist) {
-      map.addKeyframe(next_id, registration::transformCloud(fe.features.edges, T_wl),
-                      registration::transformCloud(fe.features.planes, T_wl));
+      map.addKeyframe(next_id, registration::transformCloud(fe.features.edges, T_keyframe),
+                      registration::transformCloud(fe.features.planes, T_keyframe));
       in_map.push_back(next_id++);
       last_keyframe = sensor;
       if (static_cast<int>(in_map.size()) > keyframes) {
@@ -155,13 +223,22 @@ int main(int argc, char** argv) {
   }
   const Vec3 mean = offset_sum / registered;
   const Vec3 rms = (offset_squares / registered).cwiseSqrt();
-  std::printf("%s, %d scans registered from the truth (map: %d keyframes, leaves %.2f / %.2f m, scan planes %.2f m%s)\n\n",
-              options.name.c_str(), registered, keyframes, config.features.mapping_corner_leaf,
-              config.features.mapping_surf_leaf, config.features.odometry_surf_leaf,
-              options.noise_free ? ", noise-free" : "");
-  std::printf("| offset, mm | along travel | across | up |\n|---|---|---|---|\n");
-  std::printf("| mean | %+.2f | %+.2f | %+.2f |\n", 1e3 * mean.x(), 1e3 * mean.y(), 1e3 * mean.z());
-  std::printf("| rms | %.2f | %.2f | %.2f |\n\n", 1e3 * rms.x(), 1e3 * rms.y(), 1e3 * rms.z());
+  std::printf("%s, %d scans registered from %s (map: %d keyframes, leaves %.2f / %.2f m, scan planes %.2f m%s%s)\n\n",
+              options.name.c_str(), registered, chain ? "the chain" : "the truth", keyframes,
+              config.features.mapping_corner_leaf, config.features.mapping_surf_leaf,
+              config.features.odometry_surf_leaf, options.noise_free ? ", noise-free" : "",
+              imu_deskew ? (noisy_imu ? ", de-skewed from a noisy IMU" : ", de-skewed from an exact IMU") : "");
+  std::printf("| offset | along travel, mm | across, mm | up, mm | heading, mrad |\n|---|---|---|---|---|\n");
+  std::printf("| mean | %+.2f | %+.2f | %+.2f | %+.3f |\n", 1e3 * mean.x(), 1e3 * mean.y(), 1e3 * mean.z(),
+              1e3 * heading_sum / registered);
+  std::printf("| rms | %.2f | %.2f | %.2f | %.3f |\n\n", 1e3 * rms.x(), 1e3 * rms.y(), 1e3 * rms.z(),
+              1e3 * std::sqrt(heading_squares / registered));
+  if (chain && heading_changes > 0) {
+    std::printf("chain over %.0f m: drift %.3f m (up %+.3f m), heading %+.3f mrad; heading error change "
+                "from scan to scan %.3f mrad rms\n\n",
+                path, chain_offset.norm(), chain_offset.z(), 1e3 * headingOf(chain_error.linear(), Mat3::Identity()),
+                1e3 * std::sqrt(heading_change_squares / heading_changes));
+  }
   std::printf("| feature | on | where | matches per scan | step along travel, mm per scan | mean residual toward the sensor, mm |\n");
   std::printf("|---|---|---|---|---|---|\n");
   for (const auto& [group, g] : groups) {
