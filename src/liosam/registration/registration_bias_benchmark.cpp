@@ -39,8 +39,8 @@
 #include <CLI/CLI.hpp>
 
 #include "liosam/frontend/front_end.hpp"
-#include "liosam/registration/bias_benchmark_support.hpp"
 #include "liosam/frontend/sim_feature_truth.hpp"
+#include "liosam/registration/bias_benchmark_support.hpp"
 #include "liosam/registration/local_map.hpp"
 #include "liosam/registration/residuals.hpp"
 #include "liosam/registration/scan_matcher.hpp"
