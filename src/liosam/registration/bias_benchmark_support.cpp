@@ -56,7 +56,7 @@ void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose
   cloud.swap(kept);
 }
 
-double headingOf(const Mat3& R_to, const Mat3& R_from) {
+double headingChange(const Mat3& R_to, const Mat3& R_from) {
   return so3::log(Mat3(R_to * R_from.transpose())).z();
 }
 

@@ -41,6 +41,6 @@ void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose
               const frontend::test::WorldTruth& truth);
 
 /// Rotation about the world's up from R_from to R_to, rad.
-double headingOf(const Mat3& R_to, const Mat3& R_from);
+double headingChange(const Mat3& R_to, const Mat3& R_from);
 
 }  // namespace liosam::registration::bench

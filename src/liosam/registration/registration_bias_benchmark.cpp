@@ -158,7 +158,8 @@ int main(int argc, char** argv) {
       const Vec3 offset(d.dot(frame.along), d.dot(frame.across), d.dot(frame.up));
       offset_sum += offset;
       offset_squares += offset.cwiseProduct(offset);
-      const double heading = headingOf(reg.T_world_lidar.linear(), T_wl.linear());
+      const double heading = headingChange(reg.T_world_lidar.linear(), T_wl.linear());
+      const double heading_error = headingChange(reg.T_world_lidar.linear(), T_true.linear());
       heading_sum += heading;
       heading_squares += heading * heading;
       ++registered;
@@ -166,7 +167,6 @@ int main(int argc, char** argv) {
         chain_error = reg.T_world_lidar * T_true.inverse();
         chain_offset = reg.T_world_lidar.translation() - T_true.translation();
         T_keyframe = reg.T_world_lidar;
-        const double heading_error = headingOf(reg.T_world_lidar.linear(), T_true.linear());
         if (last_heading_error) {
           heading_change_squares += std::pow(heading_error - *last_heading_error, 2);
           ++heading_changes;
@@ -174,7 +174,6 @@ int main(int argc, char** argv) {
         last_heading_error = heading_error;
       }
       if (trace) {
-        const double heading_error = headingOf(reg.T_world_lidar.linear(), T_true.linear());
         trace << fe.scan_end_time - sc.start_time << ' ' << 1e3 * offset.x() << ' ' << 1e3 * offset.y() << ' '
               << 1e3 * offset.z() << ' ' << 1e3 * heading_error << ' ' << reg.edge_correspondences << ' '
               << reg.plane_correspondences << ' ' << reg.iterations << ' ' << fe.features.edges.size() << '\n';
@@ -236,7 +235,7 @@ int main(int argc, char** argv) {
   if (chain && heading_changes > 0) {
     std::printf("chain over %.0f m: drift %.3f m (up %+.3f m), heading %+.3f mrad; heading error change "
                 "from scan to scan %.3f mrad rms\n\n",
-                path, chain_offset.norm(), chain_offset.z(), 1e3 * headingOf(chain_error.linear(), Mat3::Identity()),
+                path, chain_offset.norm(), chain_offset.z(), 1e3 * headingChange(chain_error.linear(), Mat3::Identity()),
                 1e3 * std::sqrt(heading_change_squares / heading_changes));
   }
   std::printf("| feature | on | where | matches per scan | step along travel, mm per scan | mean residual toward the sensor, mm |\n");
