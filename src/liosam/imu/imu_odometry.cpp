@@ -5,8 +5,9 @@
 
 namespace liosam::imu {
 
-void ImuOdometry::reset(const NavState& state, const ImuBuffer& imu) {
+void ImuOdometry::reset(const NavState& state, const Vec3& gravity, const ImuBuffer& imu) {
   state_ = state;
+  gravity_ = gravity;
   recent_.clear();
   initialized_ = true;
   if (imu.empty()) return;

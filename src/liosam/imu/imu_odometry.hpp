@@ -20,10 +20,9 @@ struct ImuOdometrySample {
 
 class ImuOdometry {
  public:
-  explicit ImuOdometry(const Vec3& gravity) : gravity_(gravity) {}
-
-  /// Restarts from `state`, integrating the buffered samples up to the newest one.
-  void reset(const NavState& state, const ImuBuffer& imu);
+  /// Restarts from `state`, integrating the buffered samples up to the newest one, with
+  /// `gravity` (map frame: the estimator's, which can move with the state) from then on.
+  void reset(const NavState& state, const Vec3& gravity, const ImuBuffer& imu);
 
   /// Integrates up to the sample's time. nullopt before the first reset, and for a sample
   /// not later than the current time or not finite (counted in rejected()).
@@ -36,7 +35,7 @@ class ImuOdometry {
  private:
   ImuOdometrySample output() const;
 
-  Vec3 gravity_;
+  Vec3 gravity_ = Vec3::Zero();
   NavState state_;
   std::vector<ImuSample> recent_;  // at most the last 3 samples, the newest at state_.t
   bool initialized_ = false;

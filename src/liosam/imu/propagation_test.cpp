@@ -61,11 +61,11 @@ TEST(ImuOdometry, TracksTheMotionAtImuRateAfterAReset) {
   const test::AnalyticMotion m;
   const std::vector<ImuSample> samples = m.samples(0.0, 1.5, 200.0, kBias);
   ImuBuffer imu;
-  ImuOdometry odom(gravityVector(m.gravity));
+  ImuOdometry odom;
   EXPECT_FALSE(odom.update(samples[0]).has_value());
   std::size_t i = 0;
   for (; samples[i].t <= 0.5; ++i) imu.push(samples[i]);
-  odom.reset(m.state(0.2, kBias), imu);  // the optimized state arrives late
+  odom.reset(m.state(0.2, kBias), gravityVector(m.gravity), imu);  // the optimized state arrives late
   EXPECT_NEAR(odom.state().t, 0.5, 1e-12);
   double worst_p = 0.0, worst_v = 0.0, worst_w = 0.0;
   for (; i < samples.size(); ++i) {

@@ -162,6 +162,7 @@ std::optional<ScanResult> LidarInertialOdometry::initialize(const frontend::Prep
   result.stamp = scan.stamp;
   result.T_world_imu_at_stamp = x0.pose();
   result.state = x_end;
+  result.gravity = window_.gravity();
   result.status = ScanStatus::Initialized;
   result.frontend = fe.stats;
   selector_.accept(x_end.pose() * config_.extrinsic.T_imu_lidar);
@@ -320,6 +321,7 @@ std::optional<ScanResult> LidarInertialOdometry::processScan(const frontend::Pre
 
 void LidarInertialOdometry::finishScan(ScanResult& result, const frontend::Features& features,
                                        const std::optional<LidarMeasurement>& lidar) {
+  result.gravity = window_.gravity();
   // 4. Keyframe and local map.
   const auto t0 = Clock::now();
   const imu::NavState& state = result.state;

@@ -55,6 +55,9 @@ struct ScanResult {
   double stamp = 0.0;                 // the scan's header stamp
   Pose T_world_imu_at_stamp = Pose::Identity();
   imu::NavState state;                // optimized, at the scan-end time
+  /// Gravity in the map frame that the state goes with: the configured vector, or the
+  /// window's estimate with estimateGravityTilt. Propagating the state needs this one.
+  Vec3 gravity = Vec3::Zero();
   ScanStatus status = ScanStatus::Tracked;
   bool degenerate = false;
   std::optional<int> keyframe_id;     // set when the scan became a keyframe

@@ -1,4 +1,5 @@
 // LidarInertialOdometry on short simulated recordings (sim_run.hpp), against the truth.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,12 @@ TEST(OdometrySim, WalkBiasesAfter30Seconds) {
     EXPECT_LT((b.gyr - s.true_bias.gyr).norm(), 0.002) << "t=" << s.result.state.t;
     EXPECT_LT((b.acc - s.true_bias.acc).norm(), 0.02) << "t=" << s.result.state.t;
     EXPECT_LT(std::abs((b.acc - s.true_bias.acc).dot(up_body)), 0.005) << "t=" << s.result.state.t;
+    // The result carries the estimated gravity, along the true vertical as the estimated
+    // attitude places it in the map: measured 0.2-0.5 mrad off, where the configured vector
+    // is 6.4-6.6 mrad off (the start's tilt).
+    const Vec3 up_map = s.result.state.q * (s.truth.linear().transpose() * Vec3::UnitZ());
+    const double angle = std::acos(std::clamp(-s.result.gravity.normalized().dot(up_map), -1.0, 1.0));
+    EXPECT_LT(angle, 0.002) << "t=" << s.result.state.t;
     ++checked;
   }
   EXPECT_GT(checked, 5);

@@ -29,8 +29,7 @@ LioSamNode::LioSamNode(const ros::NodeHandle& nh, const ros::NodeHandle& private
       private_nh_(private_nh),
       setup_(readNodeSetup(nh_, private_nh_)),
       queue_(static_cast<std::size_t>(setup_.params.max_queued_scans)),
-      imu_buffer_(setup_.config.imu),
-      imu_odometry_(imu::gravityVector(setup_.config.imu.gravity)) {
+      imu_buffer_(setup_.config.imu) {
   const NodeParams& p = setup_.params;
   if (!p.trajectory_file.empty()) trajectory_.emplace(p.trajectory_file, TrajectoryFormat::Tum);
 
@@ -133,12 +132,12 @@ void LioSamNode::onGps(const ros::MessageEvent<const AnyMessage>& event) {
 }
 
 void LioSamNode::publishImuOdometry(const ImuSample& imu) {
-  std::optional<imu::NavState> state;
+  std::optional<std::pair<imu::NavState, Vec3>> state;
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
     state.swap(new_state_);
   }
-  if (state) imu_odometry_.reset(*state, imu_buffer_);
+  if (state) imu_odometry_.reset(state->first, state->second, imu_buffer_);
   if (!imu_buffer_.push(imu)) return;  // out of order or duplicate: counted by the buffer
   imu_buffer_.pruneBefore(imu.t - kImuHistory);
   const auto out = imu_odometry_.update(imu);
@@ -160,7 +159,7 @@ void LioSamNode::onResult(const ProcessedScan& processed) {
                                       p.odom_frame, p.base_frame));
   {
     std::lock_guard<std::mutex> lock(state_mutex_);
-    new_state_ = r.state;
+    new_state_.emplace(r.state, r.gravity);
   }
 
   // Delays are measured for scans processed online; those finished at shutdown waited for it.

@@ -34,6 +34,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <utility>
 
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -99,7 +100,8 @@ class LioSamNode {
   imu::ImuBuffer imu_buffer_;
   imu::ImuOdometry imu_odometry_;
   std::mutex state_mutex_;
-  std::optional<imu::NavState> new_state_;  // set by the processing thread
+  /// Set by the processing thread: the newest optimized state and the gravity it goes with.
+  std::optional<std::pair<imu::NavState, Vec3>> new_state_;
 
   std::atomic<std::size_t> imu_unusable_{0}, clouds_unusable_{0}, gps_unusable_{0},
       imu_odometry_published_{0};
