@@ -1,5 +1,7 @@
 #include "liosam/registration/bias_benchmark_support.hpp"
 
+#include <cmath>
+
 #include "liosam/core/so3.hpp"
 #include "liosam/imu/propagation.hpp"
 
@@ -54,6 +56,29 @@ void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose
   for (const auto& p : cloud)
     if (truth.at(T_world_lidar * p.cast<double>(), 0.1).site != site) kept.push_back(p);
   cloud.swap(kept);
+}
+
+std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, const Vec3& sensor,
+                                                     const Vec3& p_world, const LineCorrespondence& line) {
+  const sim::Cylinder* nearest = nullptr;
+  double off_surface = 0.1;
+  for (const sim::Cylinder& c : world.cylinders()) {
+    const double d = std::abs(std::hypot(p_world.x() - c.cx, p_world.y() - c.cy) - c.radius);
+    if (d < off_surface && p_world.z() >= c.z_min && p_world.z() <= c.z_max) {
+      off_surface = d;
+      nearest = &c;
+    }
+  }
+  if (nearest == nullptr) return std::nullopt;
+  const Vec3 u = line.direction;
+  const Vec3 from_line = p_world - line.line_point - (p_world - line.line_point).dot(u) * u;
+  const Eigen::Vector2d sight = (p_world - sensor).head<2>().normalized();
+  const Eigen::Vector2d across_sight(-sight.y(), sight.x());
+  const Eigen::Vector2d to_axis(nearest->cx - p_world.x(), nearest->cy - p_world.y());
+  const double outward_sign = across_sight.dot(to_axis) > 0.0 ? -1.0 : 1.0;
+  const Vec3 foot = p_world - from_line;
+  return CylinderEdgeOffset{outward_sign * from_line.head<2>().dot(across_sight),
+                            std::hypot(foot.x() - nearest->cx, foot.y() - nearest->cy) - nearest->radius};
 }
 
 double headingChange(const Mat3& R_to, const Mat3& R_from) {

@@ -13,8 +13,11 @@
 // direction of travel, across it and up, and the heading offset; a steady offset along the
 // travel is a scale error of the odometry. The second splits the Gauss-Newton step taken at
 // the truth by what each matched point lies on (sim_feature_truth.hpp) and whether it is
-// ahead of the sensor or behind it, with the mean residual toward the sensor (positive: the
-// scan's point is nearer the sensor than the map's line or plane). The split is of that one
+// ahead of the sensor or behind it (its part along the travel and in heading), with the mean
+// residual toward the sensor (positive: the scan's point is nearer the sensor than the map's
+// line or plane). Last, where edge matches on trunks and poles sit: on the park, the scan's
+// silhouette point 50 mm (rms 88) outward of the map line, which runs 21 mm inside the trunk:
+// the 5 neighbours mix both silhouettes, seen from several places. The split is of that one
 // step, not a cause: on the park the trunks take most of it, yet removing their features
 // leaves the offset (-15 -> -16 mm, 60 s), the others' steps growing in their place.
 //
@@ -60,6 +63,7 @@ using Group = std::tuple<bool, Site, bool>;
 struct GroupSums {
   long matches = 0;
   double step_along = 0.0;          // m, summed over scans
+  double step_heading = 0.0;        // rad about the world's up, summed over scans
   double residual_to_sensor = 0.0;  // m, summed over matches
 };
 
@@ -135,6 +139,10 @@ int main(int argc, char** argv) {
   int heading_changes = 0;
   std::optional<Vec3> last_sensor;
   std::map<Group, GroupSums> groups;
+  struct {
+    long matches = 0;
+    double outward = 0.0, outward_squares = 0.0, line_to_surface = 0.0;  // m, m^2, m
+  } cylinder_edges;
   const double period = sc.lidar.period();
   const int scans = static_cast<int>((sc.end_time - sc.start_time) / period) - 1;
   for (int k = std::max(1, static_cast<int>(from / period)); k < scans; ++k) {
@@ -187,10 +195,18 @@ int main(int argc, char** argv) {
       auto add = [&](bool plane, const Vec3& p, const registration::Vector6d& Jtr, double to_sensor) {
         GroupSums& g = groups[{plane, truth.at(p, 0.1).site, (p - sensor).dot(frame.along) < 0.0}];
         ++g.matches;
-        g.step_along -= (H_inverse * Jtr).head<3>().dot(frame.along);
+        const registration::Vector6d step = -H_inverse * Jtr;
+        g.step_along += step.head<3>().dot(frame.along);
+        g.step_heading += Vec3::UnitZ().dot(R * step.tail<3>());  // right perturbation R Exp(dtheta)
         g.residual_to_sensor += to_sensor;
       };
       for (const auto& line : c.lines) {
+        if (const auto o = cylinderEdgeOffset(sc.world, sensor, T_wl * line.point_lidar, line)) {
+          ++cylinder_edges.matches;
+          cylinder_edges.outward += o->outward;
+          cylinder_edges.outward_squares += o->outward * o->outward;
+          cylinder_edges.line_to_surface += o->line_to_surface;
+        }
         registration::Matrix36d J;
         const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), line.point_lidar, &J);
         const Vec3 p = T_wl * line.point_lidar;
@@ -238,14 +254,22 @@ int main(int argc, char** argv) {
                 path, chain_offset.norm(), chain_offset.z(), 1e3 * headingChange(chain_error.linear(), Mat3::Identity()),
                 1e3 * std::sqrt(heading_change_squares / heading_changes));
   }
-  std::printf("| feature | on | where | matches per scan | step along travel, mm per scan | mean residual toward the sensor, mm |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| feature | on | where | matches per scan | step along travel, mm per scan | step in heading, mrad per scan | mean residual toward the sensor, mm |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   for (const auto& [group, g] : groups) {
     const auto& [plane, site, behind] = group;
-    std::printf("| %s | %s | %s | %.1f | %+.2f | %+.1f |\n", plane ? "plane" : "edge",
+    std::printf("| %s | %s | %s | %.1f | %+.2f | %+.3f | %+.1f |\n", plane ? "plane" : "edge",
                 frontend::test::toString(site), behind ? "behind" : "ahead",
                 static_cast<double>(g.matches) / registered, 1e3 * g.step_along / registered,
-                1e3 * g.residual_to_sensor / static_cast<double>(g.matches));
+                1e3 * g.step_heading / registered, 1e3 * g.residual_to_sensor / static_cast<double>(g.matches));
+  }
+  if (cylinder_edges.matches > 0) {
+    const double n = static_cast<double>(cylinder_edges.matches);
+    std::printf("\nedge matches on trunks and poles: %.1f per scan; the scan's point lies %+.1f mm (rms %.1f) "
+                "outward of the map line across the line of sight, the line %+.1f mm from the surface "
+                "(negative: inside)\n",
+                n / registered, 1e3 * cylinder_edges.outward / n, 1e3 * std::sqrt(cylinder_edges.outward_squares / n),
+                1e3 * cylinder_edges.line_to_surface / n);
   }
   return 0;
 }
