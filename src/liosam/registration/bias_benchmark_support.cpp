@@ -59,7 +59,7 @@ void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose
 }
 
 std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, const Vec3& sensor,
-                                                     const Vec3& p_world, const LineCorrespondence& line) {
+                                                     const Vec3& p_world, const Vec3& from_line) {
   const sim::Cylinder* nearest = nullptr;
   double off_surface = 0.1;
   for (const sim::Cylinder& c : world.cylinders()) {
@@ -70,8 +70,6 @@ std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, co
     }
   }
   if (nearest == nullptr) return std::nullopt;
-  const Vec3 u = line.direction;
-  const Vec3 from_line = p_world - line.line_point - (p_world - line.line_point).dot(u) * u;
   const Eigen::Vector2d sight = (p_world - sensor).head<2>().normalized();
   const Eigen::Vector2d across_sight(-sight.y(), sight.x());
   const Eigen::Vector2d to_axis(nearest->cx - p_world.x(), nearest->cy - p_world.y());

@@ -1,13 +1,13 @@
 #pragma once
 // Support of registration_bias_benchmark: simulated scans de-skewed from the truth or from
-// an IMU, features removed by the surface they lie on, and the frame of the travel.
+// an IMU, features removed by the surface they lie on, the frame of the travel, and where
+// edge matches on trunks and poles lie.
 #include <optional>
 #include <string>
 
 #include "liosam/frontend/point_cloud.hpp"
 #include "liosam/frontend/sim_feature_truth.hpp"
 #include "liosam/imu/imu_buffer.hpp"
-#include "liosam/registration/correspondence.hpp"
 #include "liosam/sim/imu_simulator.hpp"
 #include "liosam/sim/scenario.hpp"
 
@@ -41,16 +41,17 @@ std::optional<frontend::test::Site> siteNamed(const std::string& name);
 void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose& T_world_lidar,
               const frontend::test::WorldTruth& truth);
 
-/// Where an edge match on a vertical cylinder (tree trunk, pole) lies: the scan point's
-/// offset from the map line across the line of sight, positive away from the cylinder's axis,
-/// and the map line's distance from the cylinder's surface, negative inside. nullopt unless
-/// the point is within 0.1 m of a cylinder's surface.
+/// Where an edge match on a vertical cylinder (tree trunk, pole) lies, for the matched point
+/// p_world and `from_line`, the part of p_world - (a point of the map line) across the line:
+/// the point's offset from the map line across the line of sight, positive away from the
+/// cylinder's axis, and the map line's distance from the cylinder's surface, negative inside.
+/// nullopt unless the point is within 0.1 m of a cylinder's surface.
 struct CylinderEdgeOffset {
   double outward = 0.0;          // m
   double line_to_surface = 0.0;  // m
 };
 std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, const Vec3& sensor,
-                                                     const Vec3& p_world, const LineCorrespondence& line);
+                                                     const Vec3& p_world, const Vec3& from_line);
 
 /// Rotation about the world's up from R_from to R_to, rad.
 double headingChange(const Mat3& R_to, const Mat3& R_from);

@@ -201,18 +201,18 @@ int main(int argc, char** argv) {
         g.residual_to_sensor += to_sensor;
       };
       for (const auto& line : c.lines) {
-        if (const auto o = cylinderEdgeOffset(sc.world, sensor, T_wl * line.point_lidar, line)) {
+        registration::Matrix36d J;
+        const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), line.point_lidar, &J);
+        const Vec3 p = T_wl * line.point_lidar;
+        // r = u x (p - a), so the part of p - a perpendicular to the line is r x u.
+        const Vec3 from_line = r.cross(line.direction);
+        add(false, p, line.weight * J.transpose() * r, from_line.dot((sensor - p).normalized()));
+        if (const auto o = cylinderEdgeOffset(sc.world, sensor, p, from_line)) {
           ++cylinder_edges.matches;
           cylinder_edges.outward += o->outward;
           cylinder_edges.outward_squares += o->outward * o->outward;
           cylinder_edges.line_to_surface += o->line_to_surface;
         }
-        registration::Matrix36d J;
-        const Vec3 r = registration::lineResidual(line, R, T_wl.translation(), line.point_lidar, &J);
-        const Vec3 p = T_wl * line.point_lidar;
-        // r = u x (p - a), so the part of p - a perpendicular to the line is r x u.
-        add(false, p, line.weight * J.transpose() * r,
-            r.cross(line.direction).dot((sensor - p).normalized()));
       }
       for (const auto& plane : c.planes) {
         registration::Matrix16d J;
