@@ -76,7 +76,8 @@ std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, co
   const double outward_sign = across_sight.dot(to_axis) > 0.0 ? -1.0 : 1.0;
   const Vec3 foot = p_world - from_line;
   return CylinderEdgeOffset{outward_sign * from_line.head<2>().dot(across_sight),
-                            std::hypot(foot.x() - nearest->cx, foot.y() - nearest->cy) - nearest->radius};
+                            std::hypot(foot.x() - nearest->cx, foot.y() - nearest->cy) - nearest->radius,
+                            outward_sign > 0.0};
 }
 
 double headingChange(const Mat3& R_to, const Mat3& R_from) {

@@ -49,6 +49,7 @@ void dropSite(frontend::PointCloud& cloud, frontend::test::Site site, const Pose
 struct CylinderEdgeOffset {
   double outward = 0.0;          // m
   double line_to_surface = 0.0;  // m
+  bool left_silhouette = false;  // the cylinder's left edge as the sensor sees it
 };
 std::optional<CylinderEdgeOffset> cylinderEdgeOffset(const sim::World& world, const Vec3& sensor,
                                                      const Vec3& p_world, const Vec3& from_line);

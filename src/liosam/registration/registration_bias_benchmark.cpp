@@ -16,10 +16,16 @@
 // ahead of the sensor or behind it (its part along the travel and in heading), with the mean
 // residual toward the sensor (positive: the scan's point is nearer the sensor than the map's
 // line or plane). Last, where edge matches on trunks and poles sit: on the park, the scan's
-// silhouette point 50 mm (rms 88) outward of the map line, which runs 21 mm inside the trunk:
-// the 5 neighbours mix both silhouettes, seen from several places. The split is of that one
-// step, not a cause: on the park the trunks take most of it, yet removing their features
-// leaves the offset (-15 -> -16 mm, 60 s), the others' steps growing in their place.
+// silhouette point 49 mm (rms 85) outward of the map line, which runs 23 mm inside the trunk:
+// the 5 neighbours mix both silhouettes, seen from several places; and the same for the left
+// and the right silhouettes as the sensor sees them, with each side's part of the heading
+// step (park: 54 and 44 mm, -0.22 and +0.08 mrad per scan). The split is of that one step,
+// not a cause: on the park the trunks take most of it, yet removing their features leaves
+// most of the offset (-11 -> -9 mm, 60 s), the others' steps growing in their place.
+//
+// The world is always the whole scenario's, as `liosam simulate` records it; --from and
+// --duration only choose the scans registered (a shorter ScenarioOptions::duration would
+// build another world, placing objects along the shorter path).
 //
 // --chain: once the map holds `--keyframes` keyframes at their true poses, the next ones are
 // placed at the registered poses instead, each scan starting from the last registered pose
@@ -73,7 +79,7 @@ int main(int argc, char** argv) {
   CLI::App app("Registration bias against a map built at the true poses (simulator)");
   sim::ScenarioOptions options;
   options.name = "park";
-  options.duration = 60.0;
+  double until = 60.0;
   int keyframes = 25;
   double from = 0.0;
   bool chain = false, imu_deskew = false, noisy_imu = false;
@@ -81,7 +87,9 @@ int main(int argc, char** argv) {
   double edge_leaf = 0.0, plane_leaf = 0.0, scan_plane_leaf = 0.0;
   app.add_option("--scenario", options.name, "simulator scenario");
   app.add_option("--from", from, "seconds of the recording before the map starts")->check(CLI::NonNegativeNumber);
-  app.add_option("--duration", options.duration, "seconds simulated (0: the whole scenario)");
+  app.add_option("--duration", until,
+                 "seconds of the recording registered up to (0: all); the world is always the whole "
+                 "scenario's, as in its recording");
   app.add_option("--keyframes", keyframes, "keyframes in the local map")->check(CLI::PositiveNumber);
   app.add_flag("--chain", chain, "keyframes at the registered poses (lidar-only odometry)");
   app.add_flag("--imu-deskew", imu_deskew, "de-skew with IMU samples integrated from the true state");
@@ -92,7 +100,7 @@ int main(int argc, char** argv) {
   app.add_option("--edge-leaf", edge_leaf, "map edge leaf, m (default: the scenario's config)");
   app.add_option("--plane-leaf", plane_leaf, "map plane leaf, m");
   app.add_option("--scan-plane-leaf", scan_plane_leaf, "scan plane downsampling leaf, m");
-  app.add_option("--trace", trace_file, "per registered scan: t, offsets (mm), heading error (mrad), matches, iterations");
+  app.add_option("--trace", trace_file, "per registered scan: t, offsets (mm), heading error (mrad), matches, iterations, edges, fitness (m)");
   CLI11_PARSE(app, argc, argv);
   const std::optional<Site> edge_site = drop_edges.empty() ? std::nullopt : siteNamed(drop_edges);
   const std::optional<Site> plane_site = drop_planes.empty() ? std::nullopt : siteNamed(drop_planes);
@@ -107,7 +115,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cannot write %s\n", trace_file.c_str());
       return 2;
     }
-    trace << "# t along_mm across_mm up_mm heading_mrad edges_matched planes_matched iterations edges\n";
+    trace << "# t along_mm across_mm up_mm heading_mrad edges_matched planes_matched iterations edges fitness_m\n";
   }
 
   const sim::Scenario sc = sim::makeScenario(options);
@@ -142,9 +150,12 @@ int main(int argc, char** argv) {
   struct {
     long matches = 0;
     double outward = 0.0, outward_squares = 0.0, line_to_surface = 0.0;  // m, m^2, m
+    long left = 0;
+    double left_outward = 0.0, left_heading = 0.0, right_heading = 0.0;
   } cylinder_edges;
   const double period = sc.lidar.period();
-  const int scans = static_cast<int>((sc.end_time - sc.start_time) / period) - 1;
+  const double span = until > 0.0 ? std::min(until, sc.end_time - sc.start_time) : sc.end_time - sc.start_time;
+  const int scans = static_cast<int>(span / period) - 1;
   for (int k = std::max(1, static_cast<int>(from / period)); k < scans; ++k) {
     const double t = sc.start_time + k * period;
     const LidarScan scan = sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, t, k, scan_options);
@@ -184,7 +195,7 @@ int main(int argc, char** argv) {
       if (trace) {
         trace << fe.scan_end_time - sc.start_time << ' ' << 1e3 * offset.x() << ' ' << 1e3 * offset.y() << ' '
               << 1e3 * offset.z() << ' ' << 1e3 * heading_error << ' ' << reg.edge_correspondences << ' '
-              << reg.plane_correspondences << ' ' << reg.iterations << ' ' << fe.features.edges.size() << '\n';
+              << reg.plane_correspondences << ' ' << reg.iterations << ' ' << fe.features.edges.size() << ' ' << reg.fitness << '\n';
       }
       // The first Gauss-Newton step at the start pose, point by point.
       registration::Associator associator(map, fe.features.edges, fe.features.planes, matcher.association);
@@ -212,6 +223,15 @@ int main(int argc, char** argv) {
           cylinder_edges.outward += o->outward;
           cylinder_edges.outward_squares += o->outward * o->outward;
           cylinder_edges.line_to_surface += o->line_to_surface;
+          const registration::Vector6d step = -H_inverse * (line.weight * J.transpose() * r);
+          const double step_heading = Vec3::UnitZ().dot(R * step.tail<3>());
+          if (o->left_silhouette) {
+            ++cylinder_edges.left;
+            cylinder_edges.left_outward += o->outward;
+            cylinder_edges.left_heading += step_heading;
+          } else {
+            cylinder_edges.right_heading += step_heading;
+          }
         }
       }
       for (const auto& plane : c.planes) {
@@ -270,6 +290,13 @@ int main(int argc, char** argv) {
                 "(negative: inside)\n",
                 n / registered, 1e3 * cylinder_edges.outward / n, 1e3 * std::sqrt(cylinder_edges.outward_squares / n),
                 1e3 * cylinder_edges.line_to_surface / n);
+    const double nl = static_cast<double>(cylinder_edges.left), nr = n - nl;
+    const auto mm = [](double sum, double count) { return count > 0.0 ? 1e3 * sum / count : 0.0; };
+    std::printf("left silhouettes %.1f per scan (outward %+.1f mm, heading step %+.3f mrad per scan), "
+                "right %.1f (outward %+.1f mm, %+.3f mrad)\n",
+                nl / registered, mm(cylinder_edges.left_outward, nl), 1e3 * cylinder_edges.left_heading / registered,
+                nr / registered, mm(cylinder_edges.outward - cylinder_edges.left_outward, nr),
+                1e3 * cylinder_edges.right_heading / registered);
   }
   return 0;
 }
