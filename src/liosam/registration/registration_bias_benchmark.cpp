@@ -154,8 +154,8 @@ int main(int argc, char** argv) {
     double left_outward = 0.0, left_heading = 0.0, right_heading = 0.0;
   } cylinder_edges;
   const double period = sc.lidar.period();
-  const double span = until > 0.0 ? std::min(until, sc.end_time - sc.start_time) : sc.end_time - sc.start_time;
-  const int scans = static_cast<int>(span / period) - 1;
+  const double length = sc.end_time - sc.start_time;
+  const int scans = static_cast<int>((until > 0.0 ? std::min(until, length) : length) / period) - 1;
   for (int k = std::max(1, static_cast<int>(from / period)); k < scans; ++k) {
     const double t = sc.start_time + k * period;
     const LidarScan scan = sim::simulateScan(sc.world, sc.trajectory, sc.T_imu_lidar, sc.lidar, t, k, scan_options);
@@ -203,13 +203,16 @@ int main(int argc, char** argv) {
       const auto ne = registration::buildNormalEquations(c, T_wl, false);
       const registration::Matrix6d H_inverse = ne.H.inverse();
       const Eigen::Matrix3d R = T_wl.linear();
+      // Adds one match to its group; returns its part of the step in heading.
       auto add = [&](bool plane, const Vec3& p, const registration::Vector6d& Jtr, double to_sensor) {
         GroupSums& g = groups[{plane, truth.at(p, 0.1).site, (p - sensor).dot(frame.along) < 0.0}];
         ++g.matches;
         const registration::Vector6d step = -H_inverse * Jtr;
+        const double step_heading = Vec3::UnitZ().dot(R * step.tail<3>());  // right perturbation R Exp(dtheta)
         g.step_along += step.head<3>().dot(frame.along);
-        g.step_heading += Vec3::UnitZ().dot(R * step.tail<3>());  // right perturbation R Exp(dtheta)
+        g.step_heading += step_heading;
         g.residual_to_sensor += to_sensor;
+        return step_heading;
       };
       for (const auto& line : c.lines) {
         registration::Matrix36d J;
@@ -217,14 +220,13 @@ int main(int argc, char** argv) {
         const Vec3 p = T_wl * line.point_lidar;
         // r = u x (p - a), so the part of p - a perpendicular to the line is r x u.
         const Vec3 from_line = r.cross(line.direction);
-        add(false, p, line.weight * J.transpose() * r, from_line.dot((sensor - p).normalized()));
+        const double step_heading =
+            add(false, p, line.weight * J.transpose() * r, from_line.dot((sensor - p).normalized()));
         if (const auto o = cylinderEdgeOffset(sc.world, sensor, p, from_line)) {
           ++cylinder_edges.matches;
           cylinder_edges.outward += o->outward;
           cylinder_edges.outward_squares += o->outward * o->outward;
           cylinder_edges.line_to_surface += o->line_to_surface;
-          const registration::Vector6d step = -H_inverse * (line.weight * J.transpose() * r);
-          const double step_heading = Vec3::UnitZ().dot(R * step.tail<3>());
           if (o->left_silhouette) {
             ++cylinder_edges.left;
             cylinder_edges.left_outward += o->outward;
